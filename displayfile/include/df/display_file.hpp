@@ -1,0 +1,166 @@
+// DisplayFile: one store of instructions grouped into segments, the segment table, and the
+// segment operations of ../shared/spec/segments.md (the seed's UNIT 4 algorithms).
+#pragma once
+
+#include <df/attributes.hpp>
+#include <df/error.hpp>
+#include <df/geometry.hpp>
+#include <df/instruction.hpp>
+#include <df/transform.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace df {
+
+// 0 is the unnamed segment; user names are 1 … 2^31-1.
+using SegmentName = std::int64_t;
+inline constexpr SegmentName unnamed_segment = 0;
+inline constexpr SegmentName max_segment_name = 2147483647;
+
+constexpr bool is_valid_name(SegmentName name) {
+    return name >= 1 && name <= max_segment_name;
+}
+
+// One row of the segment table.
+struct Segment {
+    SegmentName name = 0;
+    std::size_t start = 0; // index of the first instruction in the store
+    std::size_t size = 0;  // number of instructions
+    SegmentAttributes attributes;
+    // Where the segment's operand pools begin (its PoolRefs are relative to these).
+    std::size_t values_start = 0;
+    std::size_t values_size = 0;
+    std::size_t text_start = 0;
+    std::size_t text_size = 0;
+    std::uint64_t creation = 0; // creation order: priority ties are drawn in this order
+    std::uint64_t revision = 0; // changes whenever the segment's contents or attributes do
+};
+
+// A read-only view of one segment's instructions and operands, for the interpreter.
+struct SegmentView {
+    const Segment* segment = nullptr;
+    std::span<const Instruction> instructions;
+    std::span<const double> values;
+    std::string_view text;
+
+    std::span<const double> operator[](PoolRef ref) const {
+        return values.subspan(ref.first, ref.count);
+    }
+    std::string_view chars(PoolRef ref) const { return text.substr(ref.first, ref.count); }
+};
+
+// Limits a display file enforces (LimitExceeded when passed); raise them for big scenes.
+struct Limits {
+    std::size_t max_instructions = std::size_t{1} << 28;
+    std::size_t max_points_per_primitive = std::size_t{1} << 24;
+    std::size_t max_text_length = std::size_t{1} << 20;
+};
+
+class DisplayFile {
+public:
+    DisplayFile();
+    explicit DisplayFile(Limits limits);
+
+    // Segment operations. Each either succeeds or throws df::Error and changes nothing.
+    void create_segment(SegmentName name);
+    void close_segment();
+    void delete_segment(SegmentName name);
+    void rename_segment(SegmentName old_name, SegmentName new_name);
+    void new_frame(); // clears the unnamed segment 0
+
+    void set_visibility(SegmentName name, Visibility visibility);
+    void set_highlighting(SegmentName name, Highlighting highlighting);
+    void set_priority(SegmentName name, double priority);
+    void set_detectability(SegmentName name, Detectability detectability);
+    void set_transform(SegmentName name, const Transform2D& transform);
+
+    // Attributes, recorded into the open segment (or segment 0) when they change its state.
+    void set_color(Color color);
+    void set_line_style(LineStyle style, std::uint16_t pattern = 0xFFFF);
+    void set_line_width(std::uint32_t width);
+    void set_fill(FillStyle style, Color color, std::uint64_t pattern = 0);
+    void set_line_algorithm(LineAlgorithm algorithm);
+    void set_text_size(std::uint32_t scale);
+    void set_text_direction(TextDirection direction);
+    void set_marker(MarkerType type);
+    void set_pick_id(std::int32_t id);
+
+    // Primitives, in world coordinates, recorded into the open segment (or segment 0).
+    void move(Point to);
+    void line(Point to);
+    void point(Point at);
+    void polyline(std::span<const Point> points);
+    void polygon(std::span<const Point> points);
+    void rect(Point corner1, Point corner2);
+    void bar(Point corner1, Point corner2);
+    void circle(Point center, double radius);
+    void fill_circle(Point center, double radius);
+    void ellipse(Point center, double radius_x, double radius_y);
+    void fill_ellipse(Point center, double radius_x, double radius_y);
+    void arc(Point center, double radius, double start_degrees, double end_degrees);
+    void elliptical_arc(Point center, double radius_x, double radius_y, double start_degrees,
+                        double end_degrees);
+    void pie_slice(Point center, double radius, double start_degrees, double end_degrees);
+    void sector(Point center, double radius_x, double radius_y, double start_degrees,
+                double end_degrees);
+    void bezier(std::span<const Point> control_points);
+    void bspline(std::uint32_t order, std::span<const Point> control_points);
+    void hermite(Point p0, Point p1, Point tangent0, Point tangent1);
+    void text(Point top_left, std::string_view chars);
+    void mark(Point at);
+    void flood_fill(Point seed);
+    void boundary_fill(Point seed, Color border);
+
+    // Queries.
+    std::optional<Segment> segment(SegmentName name) const;
+    bool contains(SegmentName name) const { return index_.contains(name); }
+    // The rows in store order (which is creation order for named segments).
+    std::span<const Segment> segments() const { return rows_; }
+    std::optional<SegmentName> open_segment() const { return open_; }
+    SegmentView view(SegmentName name) const; // throws NoSuchSegment
+    SegmentView view(const Segment& row) const;
+    std::span<const Instruction> instructions() const { return store_; }
+    std::size_t free_index() const { return store_.size(); }
+    // The attribute state at the end of the receiving segment (what the next primitive gets).
+    const AttributeState& current_attributes() const { return current_; }
+    // Changes on every successful mutating call: a cheap "did anything change" for viewers.
+    std::uint64_t revision() const { return revision_; }
+    const Limits& limits() const { return limits_; }
+
+    // Equal segment tables (names, starts, sizes, attributes, order) and instructions.
+    friend bool operator==(const DisplayFile& a, const DisplayFile& b);
+
+private:
+    Segment& row(SegmentName name);
+    Segment& receiving_row();
+    std::size_t row_position(SegmentName name) const;
+    void remove_contents(std::size_t position);
+    void reindex_from(std::size_t position);
+    void touch(Segment& row);
+    void check_room(std::size_t instructions);
+    void append(const Instruction& instruction);
+    PoolRef append_values(std::span<const double> values);
+    PoolRef append_points(std::span<const Point> points, std::size_t minimum, const char* what);
+    template <class Op>
+    void record_attribute(const Op& op);
+
+    Limits limits_;
+    std::vector<Instruction> store_;
+    std::vector<double> values_;
+    std::string text_;
+    std::vector<Segment> rows_;                          // store order
+    std::unordered_map<SegmentName, std::size_t> index_; // name → position in rows_
+    std::optional<SegmentName> open_;
+    AttributeState current_; // of the receiving segment
+    std::uint64_t next_creation_ = 0;
+    std::uint64_t revision_ = 0;
+};
+
+} // namespace df

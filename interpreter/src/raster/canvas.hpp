@@ -1,0 +1,113 @@
+// Canvas: the narrow interface every rasterizer writes through, in device space (pixels,
+// origin bottom-left, y up) over a PixelView whose row 0 is the top row. It owns the clip
+// box: plot() checks it, span() clips once and then fills with a tight loop.
+#pragma once
+
+#include <df/color.hpp>
+#include <df/framebuffer.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+
+namespace df::raster {
+
+// Inclusive pixel bounds in device space; empty when x0 > x1 or y0 > y1.
+struct DeviceBox {
+    int x0 = 0;
+    int y0 = 0;
+    int x1 = -1;
+    int y1 = -1;
+
+    constexpr bool empty() const { return x0 > x1 || y0 > y1; }
+    constexpr bool contains(int x, int y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+    friend constexpr DeviceBox intersect(DeviceBox a, DeviceBox b) {
+        return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
+                std::min(a.y1, b.y1)};
+    }
+    friend constexpr bool operator==(const DeviceBox&, const DeviceBox&) = default;
+};
+
+// Source-over of a straight-alpha ARGB color onto an opaque destination pixel.
+constexpr std::uint32_t blend_over(std::uint32_t dst, std::uint32_t src) {
+    const std::uint32_t a = src >> 24;
+    if (a == 255) {
+        return src;
+    }
+    if (a == 0) {
+        return dst;
+    }
+    const std::uint32_t ia = 255 - a;
+    auto channel = [&](int shift) {
+        const std::uint32_t s = (src >> shift) & 0xFF;
+        const std::uint32_t d = (dst >> shift) & 0xFF;
+        // (s*a + d*(255-a)) / 255, rounded, exact for all 8-bit inputs
+        std::uint32_t v = s * a + d * ia + 128;
+        v = (v + (v >> 8)) >> 8;
+        return v << shift;
+    };
+    const std::uint32_t da = dst >> 24;
+    const std::uint32_t out_a = a + ((da * ia + 127) / 255);
+    return (out_a << 24) | channel(16) | channel(8) | channel(0);
+}
+
+class Canvas {
+public:
+    Canvas(PixelView view, DeviceBox clip)
+        : view_(view), clip_(intersect(clip, DeviceBox{0, 0, view.width - 1, view.height - 1})) {}
+    explicit Canvas(PixelView view) : Canvas(view, {0, 0, view.width - 1, view.height - 1}) {}
+
+    const DeviceBox& clip() const { return clip_; }
+    int width() const { return view_.width; }
+    int height() const { return view_.height; }
+
+    // Memory row of device row y.
+    std::uint32_t* row(int y) const { return view_.row(view_.height - 1 - y); }
+
+    void plot(int x, int y, Color c) {
+        if (clip_.contains(x, y)) {
+            plot_unchecked(x, y, c);
+        }
+    }
+    void plot_unchecked(int x, int y, Color c) {
+        assert(clip_.contains(x, y));
+        std::uint32_t& p = row(y)[x];
+        p = c.opaque() ? c.argb : blend_over(p, c.argb);
+    }
+
+    // Pixels x0 … x1 (inclusive) of device row y, clipped.
+    void span(int y, int x0, int x1, Color c) {
+        if (y < clip_.y0 || y > clip_.y1) {
+            return;
+        }
+        x0 = std::max(x0, clip_.x0);
+        x1 = std::min(x1, clip_.x1);
+        if (x0 > x1) {
+            return;
+        }
+        std::uint32_t* p = row(y) + x0;
+        const int n = x1 - x0 + 1;
+        if (c.opaque()) {
+            const std::uint32_t v = c.argb;
+            for (int i = 0; i < n; ++i) {
+                p[i] = v;
+            }
+        } else {
+            for (int i = 0; i < n; ++i) {
+                p[i] = blend_over(p[i], c.argb);
+            }
+        }
+    }
+
+    // The pixel at device (x, y); (x, y) must lie in the view.
+    std::uint32_t pixel(int x, int y) const {
+        assert(x >= 0 && y >= 0 && x < view_.width && y < view_.height);
+        return row(y)[x];
+    }
+
+private:
+    PixelView view_;
+    DeviceBox clip_;
+};
+
+} // namespace df::raster
