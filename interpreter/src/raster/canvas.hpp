@@ -51,6 +51,25 @@ constexpr std::uint32_t blend_over(std::uint32_t dst, std::uint32_t src) {
     return (out_a << 24) | channel(16) | channel(8) | channel(0);
 }
 
+// What a filled area is painted with: a solid color, or an 8x8 pattern whose set bits take
+// `color` and whose clear bits take `background` (BGI's rule). The pattern is anchored to the
+// top-left of the framebuffer (memory row r uses pattern row r & 7, column x uses bit
+// 7 - (x & 7) of that row), so neighbouring areas line up. Row 0 is the top byte.
+struct Paint {
+    Color color;
+    Color background = colors::black;
+    std::uint64_t pattern = 0;
+    bool patterned = false;
+
+    static constexpr Paint solid(Color c) { return {c, colors::black, 0, false}; }
+    static constexpr Paint with_pattern(Color c, Color bg, std::uint64_t bits) {
+        return {c, bg, bits, true};
+    }
+    constexpr std::uint8_t pattern_row(int memory_row) const {
+        return static_cast<std::uint8_t>(pattern >> (8 * (7 - (memory_row & 7))));
+    }
+};
+
 class Canvas {
 public:
     Canvas(PixelView view, DeviceBox clip)
@@ -96,6 +115,26 @@ public:
             for (int i = 0; i < n; ++i) {
                 p[i] = blend_over(p[i], c.argb);
             }
+        }
+    }
+
+    // Pixels x0 … x1 of device row y with a paint, clipped.
+    void span(int y, int x0, int x1, const Paint& paint) {
+        if (!paint.patterned) {
+            span(y, x0, x1, paint.color);
+            return;
+        }
+        if (y < clip_.y0 || y > clip_.y1) {
+            return;
+        }
+        x0 = std::max(x0, clip_.x0);
+        x1 = std::min(x1, clip_.x1);
+        const std::uint8_t bits = paint.pattern_row(view_.height - 1 - y);
+        std::uint32_t* p = row(y);
+        for (int x = x0; x <= x1; ++x) {
+            const bool set = (bits >> (7 - (x & 7))) & 1u;
+            const Color c = set ? paint.color : paint.background;
+            p[x] = c.opaque() ? c.argb : blend_over(p[x], c.argb);
         }
     }
 
