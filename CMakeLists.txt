@@ -40,4 +40,5 @@ if(DF_BUILD_BENCH)
   endif()
 endif()
 
+add_subdirectory(tools)
 add_subdirectory(packaging)

@@ -1,7 +1,10 @@
 # displayfile: the core library (instructions, segment table, transforms). Knows no pixels.
 add_library(displayfile
   src/color_and_errors.cpp
+  src/display_file.cpp
   src/instruction.cpp
+  src/names.cpp
+  src/print.cpp
   src/transform.cpp
 )
 add_library(df::displayfile ALIAS displayfile)

@@ -39,7 +39,6 @@ struct Segment {
     std::size_t values_size = 0;
     std::size_t text_start = 0;
     std::size_t text_size = 0;
-    std::uint64_t creation = 0; // creation order: priority ties are drawn in this order
     std::uint64_t revision = 0; // changes whenever the segment's contents or attributes do
 };
 
@@ -61,6 +60,8 @@ struct Limits {
     std::size_t max_instructions = std::size_t{1} << 28;
     std::size_t max_points_per_primitive = std::size_t{1} << 24;
     std::size_t max_text_length = std::size_t{1} << 20;
+    std::uint32_t max_line_width = 4096;
+    std::uint32_t max_text_size = 1024;
 };
 
 class DisplayFile {
@@ -121,7 +122,8 @@ public:
     // Queries.
     std::optional<Segment> segment(SegmentName name) const;
     bool contains(SegmentName name) const { return index_.contains(name); }
-    // The rows in store order (which is creation order for named segments).
+    // The rows in store order. New segments always start at the free index, so for named
+    // segments this is creation order: equal priorities are drawn in this order.
     std::span<const Segment> segments() const { return rows_; }
     std::optional<SegmentName> open_segment() const { return open_; }
     SegmentView view(SegmentName name) const; // throws NoSuchSegment
@@ -138,18 +140,17 @@ public:
     friend bool operator==(const DisplayFile& a, const DisplayFile& b);
 
 private:
-    Segment& row(SegmentName name);
-    Segment& receiving_row();
-    std::size_t row_position(SegmentName name) const;
+    Segment& settable_row(SegmentName name);
     void remove_contents(std::size_t position);
     void reindex_from(std::size_t position);
-    void touch(Segment& row);
-    void check_room(std::size_t instructions);
     void append(const Instruction& instruction);
-    PoolRef append_values(std::span<const double> values);
-    PoolRef append_points(std::span<const Point> points, std::size_t minimum, const char* what);
+    // Appends values to the pool and op (with op.*field referring to them) to the store, or
+    // neither.
     template <class Op>
-    void record_attribute(const Op& op);
+    void append_pooled(Op op, PoolRef Op::*field, std::span<const double> values);
+    template <class Op>
+    void append_points(Op op, PoolRef Op::*field, std::span<const Point> points,
+                       std::size_t minimum, std::string_view what);
 
     Limits limits_;
     std::vector<Instruction> store_;
@@ -159,7 +160,6 @@ private:
     std::unordered_map<SegmentName, std::size_t> index_; // name → position in rows_
     std::optional<SegmentName> open_;
     AttributeState current_; // of the receiving segment
-    std::uint64_t next_creation_ = 0;
     std::uint64_t revision_ = 0;
 };
 
