@@ -52,7 +52,8 @@ public:
     // x' = x + shx (y - ref.y), y' = y + shy (x - ref.x): shear relative to the reference lines
     // y = ref.y (for x) and x = ref.x (for y).
     static constexpr Transform2D shear(double shx, double shy, Point ref = {}) {
-        return matrix(1, shx, -shx * ref.y, shy, 1, -shy * ref.x);
+        // + 0.0 turns a -0 (from a zero reference) into 0, so tables never print "-0".
+        return matrix(1, shx, -shx * ref.y + 0.0, shy, 1, -shy * ref.x + 0.0);
     }
 
     // This map followed by next.
