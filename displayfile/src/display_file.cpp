@@ -60,7 +60,9 @@ void DisplayFile::create_segment(SegmentName name) {
     if (contains(name)) {
         fail(ErrorCode::NameExists, "Segment name already exists in name list");
     }
-    rows_.reserve(rows_.size() + 1); // may throw; nothing changed yet
+    if (rows_.size() == rows_.capacity()) {
+        rows_.reserve(2 * rows_.size() + 8); // may throw; nothing changed yet
+    }
     index_.emplace(name, rows_.size());
     Segment row;
     row.name = name;
@@ -534,6 +536,11 @@ void DisplayFile::flood_fill(Point seed) {
 void DisplayFile::boundary_fill(Point seed, Color border) {
     check_finite(seed);
     append(op::BoundaryFill{seed, border});
+}
+
+void DisplayFile::reserve(std::size_t instructions, std::size_t values) {
+    store_.reserve(store_.size() + instructions);
+    values_.reserve(values_.size() + values);
 }
 
 // ---- queries ----------------------------------------------------------------------------

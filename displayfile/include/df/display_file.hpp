@@ -119,6 +119,10 @@ public:
     void flood_fill(Point seed);
     void boundary_fill(Point seed, Color border);
 
+    // Capacity for this many more instructions (and pool values), so that building a large
+    // display file does not reallocate as it grows.
+    void reserve(std::size_t instructions, std::size_t values = 0);
+
     // Queries.
     std::optional<Segment> segment(SegmentName name) const;
     bool contains(SegmentName name) const { return index_.contains(name); }
