@@ -18,3 +18,9 @@ endfunction()
 
 add_unit_test(displayfile_tests displayfile df::displayfile)
 add_unit_test(interpreter_tests interpreter df::interpreter PNG::PNG)
+
+# The usage example in docs/displayfile.md is compiled and run as a test.
+add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displayfile_example.cpp)
+target_link_libraries(doc_example_displayfile PRIVATE df::displayfile)
+df_set_warnings(doc_example_displayfile)
+add_test(NAME "docs: the displayfile usage example runs" COMMAND doc_example_displayfile)
