@@ -2,6 +2,8 @@
 // a plain reference renderer, UTF-8 cells, extents, and the golden font sheet.
 #include "raster/text.hpp"
 
+#include "golden.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <climits>
@@ -416,4 +418,19 @@ TEST_CASE("Every glyph keeps the 1-pixel gap: column 7 clear, row 7 only for des
             CHECK(glyph != df::raster::font_8x8_replacement);
         }
     }
+}
+
+TEST_CASE("The font sheet, 95 glyphs and the box in a 16x6 grid at scale 2, matches its golden",
+          "[text][golden]") {
+    Framebuffer framebuffer(16 * 16, 6 * 16, background);
+    Canvas canvas(framebuffer.view());
+    for (int row = 0; row < 6; ++row) {
+        std::string line;
+        for (int column = 0; column < 16; ++column) {
+            line += static_cast<char>(32 + row * 16 + column); // 127 is the replacement box
+        }
+        draw_text(canvas, 0, framebuffer.height() - 1 - row * 16, line, 2,
+                  TextDirection::Horizontal, ink);
+    }
+    df::test::check_golden("text/font", framebuffer);
 }
