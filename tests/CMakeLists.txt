@@ -24,3 +24,9 @@ add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displ
 target_link_libraries(doc_example_displayfile PRIVATE df::displayfile)
 df_set_warnings(doc_example_displayfile)
 add_test(NAME "docs: the displayfile usage example runs" COMMAND doc_example_displayfile)
+
+# Packaging: install, then find_package(displayfile) from a consumer project (fmt's habit).
+add_test(NAME "packaging: find_package(displayfile) works for a user's own project"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.cmake)

@@ -1,0 +1,32 @@
+# Installs the build into a scratch prefix, then configures, builds and runs a consumer project
+# with find_package(displayfile), and checks the pkg-config file. Run by ctest with
+# -DBUILD_DIR=… -DSOURCE_DIR=… -DWORK_DIR=….
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(rc)
+  message(FATAL_ERROR "install failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/packaging/consumer
+                        -B ${WORK_DIR}/consumer -G Ninja -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+                RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "find_package(displayfile) from a consumer project failed: ${rc}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the consumer failed: ${rc}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/consumer/consumer RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the consumer failed: ${rc}")
+endif()
+find_program(PKG_CONFIG pkg-config)
+if(PKG_CONFIG)
+  set(ENV{PKG_CONFIG_PATH} ${WORK_DIR}/prefix/lib/pkgconfig)
+  execute_process(COMMAND ${PKG_CONFIG} --libs --cflags displayfile RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE flags)
+  if(rc OR NOT flags MATCHES "-ldisplayfile")
+    message(FATAL_ERROR "pkg-config displayfile failed: ${rc} ${flags}")
+  endif()
+endif()
