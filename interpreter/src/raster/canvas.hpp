@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <cstring>
 
 namespace df::raster {
 
@@ -49,6 +50,26 @@ constexpr std::uint32_t blend_over(std::uint32_t dst, std::uint32_t src) {
     const std::uint32_t da = dst >> 24;
     const std::uint32_t out_a = a + ((da * ia + 127) / 255);
     return (out_a << 24) | channel(16) | channel(8) | channel(0);
+}
+
+// n >= 0 copies of v from p on. Written as blocks of eight stores because g++ -O2 (the
+// "very cheap" vectoriser) leaves a loop with a run-time count scalar, std::fill_n included,
+// while it merges eight adjacent stores of one value into vector stores.
+inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        p[i] = v;
+        p[i + 1] = v;
+        p[i + 2] = v;
+        p[i + 3] = v;
+        p[i + 4] = v;
+        p[i + 5] = v;
+        p[i + 6] = v;
+        p[i + 7] = v;
+    }
+    for (; i < n; ++i) {
+        p[i] = v;
+    }
 }
 
 // What a filled area is painted with: a solid color, or an 8x8 pattern whose set bits take
@@ -107,10 +128,7 @@ public:
         std::uint32_t* p = row(y) + x0;
         const int n = x1 - x0 + 1;
         if (c.opaque()) {
-            const std::uint32_t v = c.argb;
-            for (int i = 0; i < n; ++i) {
-                p[i] = v;
-            }
+            fill_pixels(p, n, c.argb);
         } else {
             for (int i = 0; i < n; ++i) {
                 p[i] = blend_over(p[i], c.argb);
@@ -129,12 +147,35 @@ public:
         }
         x0 = std::max(x0, clip_.x0);
         x1 = std::min(x1, clip_.x1);
+        if (x0 > x1) {
+            return;
+        }
         const std::uint8_t bits = paint.pattern_row(view_.height - 1 - y);
+        if (bits == 0xFF || bits == 0x00) {
+            span(y, x0, x1, bits ? paint.color : paint.background);
+            return;
+        }
+        // The row's eight colors, indexed by x & 7; then whole periods of eight are copies.
+        std::uint32_t period[8];
+        for (int k = 0; k < 8; ++k) {
+            period[k] = ((bits >> (7 - k)) & 1u) ? paint.color.argb : paint.background.argb;
+        }
         std::uint32_t* p = row(y);
-        for (int x = x0; x <= x1; ++x) {
-            const bool set = (bits >> (7 - (x & 7))) & 1u;
-            const Color c = set ? paint.color : paint.background;
-            p[x] = c.opaque() ? c.argb : blend_over(p[x], c.argb);
+        if (!paint.color.opaque() || !paint.background.opaque()) {
+            for (int x = x0; x <= x1; ++x) {
+                p[x] = blend_over(p[x], period[x & 7]);
+            }
+            return;
+        }
+        int x = x0;
+        for (; x <= x1 && (x & 7) != 0; ++x) {
+            p[x] = period[x & 7];
+        }
+        for (; x <= x1 - 7; x += 8) {
+            std::memcpy(p + x, period, sizeof period);
+        }
+        for (; x <= x1; ++x) {
+            p[x] = period[x & 7];
         }
     }
 
