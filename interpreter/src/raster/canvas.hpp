@@ -52,23 +52,42 @@ constexpr std::uint32_t blend_over(std::uint32_t dst, std::uint32_t src) {
     return (out_a << 24) | channel(16) | channel(8) | channel(0);
 }
 
-// n >= 0 copies of v from p on. Written as blocks of eight stores because g++ -O2 (the
+// n >= 0 copies of v from p on. Written as groups of adjacent stores because g++ -O2 (the
 // "very cheap" vectoriser) leaves a loop with a run-time count scalar, std::fill_n included,
-// while it merges eight adjacent stores of one value into vector stores.
+// while it merges adjacent stores of one value into vector stores. The last group overlaps
+// the one before instead of finishing with a scalar loop.
 inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
-    int i = 0;
-    for (; i + 8 <= n; i += 8) {
-        p[i] = v;
-        p[i + 1] = v;
-        p[i + 2] = v;
-        p[i + 3] = v;
-        p[i + 4] = v;
-        p[i + 5] = v;
-        p[i + 6] = v;
-        p[i + 7] = v;
-    }
-    for (; i < n; ++i) {
-        p[i] = v;
+    const auto store8 = [v](std::uint32_t* q) {
+        q[0] = v;
+        q[1] = v;
+        q[2] = v;
+        q[3] = v;
+        q[4] = v;
+        q[5] = v;
+        q[6] = v;
+        q[7] = v;
+    };
+    const auto store4 = [v](std::uint32_t* q) {
+        q[0] = v;
+        q[1] = v;
+        q[2] = v;
+        q[3] = v;
+    };
+    if (n >= 8) {
+        int i = 0;
+        for (; i + 8 <= n; i += 8) {
+            store8(p + i);
+        }
+        if (i < n) {
+            store8(p + n - 8);
+        }
+    } else if (n >= 4) {
+        store4(p);
+        store4(p + n - 4);
+    } else {
+        for (int i = 0; i < n; ++i) {
+            p[i] = v;
+        }
     }
 }
 
@@ -155,10 +174,12 @@ public:
             span(y, x0, x1, bits ? paint.color : paint.background);
             return;
         }
-        // The row's eight colors, indexed by x & 7; then whole periods of eight are copies.
-        std::uint32_t period[8];
+        // The row's eight colors twice, so that any eight consecutive pixels are one copy from
+        // index x & 7; a run of eight or more is such copies, the last overlapping.
+        std::uint32_t period[16];
         for (int k = 0; k < 8; ++k) {
             period[k] = ((bits >> (7 - k)) & 1u) ? paint.color.argb : paint.background.argb;
+            period[k + 8] = period[k];
         }
         std::uint32_t* p = row(y);
         if (!paint.color.opaque() || !paint.background.opaque()) {
@@ -167,15 +188,18 @@ public:
             }
             return;
         }
+        if (x1 - x0 < 7) {
+            for (int x = x0; x <= x1; ++x) {
+                p[x] = period[x & 7];
+            }
+            return;
+        }
         int x = x0;
-        for (; x <= x1 && (x & 7) != 0; ++x) {
-            p[x] = period[x & 7];
-        }
         for (; x <= x1 - 7; x += 8) {
-            std::memcpy(p + x, period, sizeof period);
+            std::memcpy(p + x, period + (x & 7), 8 * sizeof(std::uint32_t));
         }
-        for (; x <= x1; ++x) {
-            p[x] = period[x & 7];
+        if (x <= x1) {
+            std::memcpy(p + x1 - 7, period + ((x1 - 7) & 7), 8 * sizeof(std::uint32_t));
         }
     }
 

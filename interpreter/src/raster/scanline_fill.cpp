@@ -15,7 +15,7 @@ namespace df::raster {
 namespace {
 
 // ceil(t) clamped to [lo, hi]; the conversion to int happens only inside that range.
-int ceil_clamped(double t, int lo, int hi) {
+[[gnu::always_inline]] inline int ceil_clamped(double t, int lo, int hi) {
     if (!(t > lo)) {
         return lo; // also NaN
     }
@@ -52,7 +52,7 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
                             DeviceBox clip) {
     edges_.clear();
     active_.clear();
-    runs_.clear();
+    run_count_ = 0;
     next_edge_ = 0;
     clip_ = clip;
     rule_ = rule;
@@ -73,6 +73,8 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
     if (edges_.empty()) {
         return;
     }
+    // A row has at most one run per two edges: room for them all, so no push_back per run.
+    runs_.resize(edges_.size() / 2 + 1);
     std::sort(edges_.begin(), edges_.end(),
               [](const Edge& a, const Edge& b) { return a.y_low < b.y_low; });
     next_row_ = first_row_after(edges_.front().y_low);
@@ -112,25 +114,28 @@ bool ScanlineScanner::next_row() {
         const std::size_t old_count = active_.size();
         while (next_edge_ < edges_.size() && edges_[next_edge_].y_low < yc) {
             if (edges_[next_edge_].y_high >= yc) {
-                active_.push_back({0.0, static_cast<std::uint32_t>(next_edge_), 0});
+                active_.push_back(
+                    {0.0, static_cast<std::uint32_t>(next_edge_), edges_[next_edge_].winding});
             }
             ++next_edge_;
         }
         // One pass drops the edges that ended and computes the crossings of the others.
         // Multiplying before dividing makes the crossing exact whenever it is representable
         // and the product is (small integer or dyadic vertices), so ties are decided exactly.
+        Crossing* const crossings = active_.data();
+        const Edge* const edges = edges_.data();
+        const std::size_t count = active_.size();
         std::size_t kept = 0;
         std::size_t kept_old = 0;
-        for (std::size_t i = 0; i < active_.size(); ++i) {
-            const Edge& e = edges_[active_[i].edge];
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t index = crossings[i].edge;
+            const Edge& e = edges[index];
             if (e.y_high < yc) {
                 continue;
             }
-            active_[kept++] = {e.x_low + ((yc - e.y_low) * e.dx) / e.dy, active_[i].edge,
-                               e.winding};
-            if (i < old_count) {
-                kept_old = kept;
-            }
+            crossings[kept] = crossings[i];
+            crossings[kept++].x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
+            kept_old = i < old_count ? kept : kept_old;
         }
         active_.resize(kept);
         if (active_.empty()) {
@@ -144,7 +149,7 @@ bool ScanlineScanner::next_row() {
         sort_active(kept_old);
         make_runs();
         next_row_ = y + 1;
-        if (!runs_.empty()) {
+        if (run_count_ != 0) {
             row_ = y;
             return true;
         }
@@ -160,23 +165,25 @@ void ScanlineScanner::sort_active(std::size_t old) {
         return a.x < b.x;
     };
     const auto old_end = active_.begin() + static_cast<std::ptrdiff_t>(old);
-    std::size_t budget = 4 * old + 64;
-    bool sorted = true;
-    for (std::size_t i = 1; i < old && sorted; ++i) {
-        const Crossing c = active_[i];
-        std::size_t j = i;
-        while (j > 0 && c.x < active_[j - 1].x) {
-            active_[j] = active_[j - 1];
-            --j;
-            if (--budget == 0) {
-                sorted = false;
-                break;
-            }
+    Crossing* const a = active_.data();
+    const std::size_t budget = 4 * old + 64;
+    std::size_t moves = 0;
+    for (std::size_t i = 1; i < old; ++i) {
+        if (!(a[i].x < a[i - 1].x)) {
+            continue;
         }
-        active_[j] = c;
-    }
-    if (!sorted) {
-        std::sort(active_.begin(), old_end, by_x);
+        if (moves > budget) {
+            std::sort(a, a + old, by_x);
+            break;
+        }
+        const Crossing c = a[i];
+        std::size_t j = i;
+        do {
+            a[j] = a[j - 1];
+            --j;
+            ++moves;
+        } while (j > 0 && c.x < a[j - 1].x);
+        a[j] = c;
     }
     if (old == active_.size()) {
         return;
@@ -190,35 +197,38 @@ void ScanlineScanner::sort_active(std::size_t old) {
     active_.swap(merged_);
 }
 
+// Pixels whose centre c has a <= c < b: the first is ceil(a - 0.5), the end ceil(b - 0.5).
+[[gnu::always_inline]] inline void ScanlineScanner::add_run(double a, double b, int lo, int hi) {
+    const int first = ceil_clamped(a - 0.5, lo, hi);
+    const int end = ceil_clamped(b - 0.5, lo, hi);
+    if (first < end) {
+        assert(run_count_ < runs_.size());
+        runs_[run_count_++] = {first, end - 1};
+    }
+}
+
 void ScanlineScanner::make_runs() {
-    runs_.clear();
+    run_count_ = 0;
     const int lo = clip_.x0;
     const int hi = clip_.x1 + 1;
-    // Pixels whose centre c has a <= c < b: the first is ceil(a - 0.5), the end ceil(b - 0.5).
-    const auto add_run = [&](double a, double b) {
-        const int first = ceil_clamped(a - 0.5, lo, hi);
-        const int end = ceil_clamped(b - 0.5, lo, hi);
-        if (first < end) {
-            runs_.push_back({first, end - 1});
-        }
-    };
+    const Crossing* const crossings = active_.data();
     const std::size_t n = active_.size();
     assert(n % 2 == 0); // every closed contour crosses a row an even number of times
     if (rule_ == FillRule::EvenOdd) {
         for (std::size_t i = 0; i + 1 < n; i += 2) {
-            add_run(active_[i].x, active_[i + 1].x);
+            add_run(crossings[i].x, crossings[i + 1].x, lo, hi);
         }
         return;
     }
     int winding = 0;
     double start = 0.0;
-    for (const Crossing& c : active_) {
+    for (std::size_t i = 0; i < n; ++i) {
         const int before = winding;
-        winding += c.winding;
+        winding += crossings[i].winding;
         if (before == 0) {
-            start = c.x;
+            start = crossings[i].x;
         } else if (winding == 0) {
-            add_run(start, c.x);
+            add_run(start, crossings[i].x, lo, hi);
         }
     }
 }

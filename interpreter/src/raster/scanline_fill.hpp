@@ -47,7 +47,7 @@ public:
     bool next_row();
     // The current row and its runs: disjoint, increasing in x, inside the clip box.
     int row() const { return row_; }
-    std::span<const PixelRun> runs() const { return runs_; }
+    std::span<const PixelRun> runs() const { return {runs_.data(), run_count_}; }
 
 private:
     struct Edge {
@@ -67,12 +67,14 @@ private:
     void add_contour(std::span<const Point> contour);
     void sort_active(std::size_t old);
     void make_runs();
+    void add_run(double a, double b, int lo, int hi);
     int first_row_after(double y) const;
 
     std::vector<Edge> edges_;
     std::vector<Crossing> active_;
     std::vector<Crossing> merged_;
-    std::vector<PixelRun> runs_;
+    std::vector<PixelRun> runs_; // room for the most runs a row can have
+    std::size_t run_count_ = 0;
     std::size_t next_edge_ = 0;
     DeviceBox clip_{};
     FillRule rule_ = FillRule::EvenOdd;
