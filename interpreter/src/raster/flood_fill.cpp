@@ -54,9 +54,14 @@ private:
     std::vector<std::uint64_t> bits_;
 };
 
+// A pixel to grow a run from, and the run of the row it was found from (its parent), whose
+// pixels are all visited: scanning back into the parent row can skip them.
 struct Seed {
     int x;
     int y;
+    int parent_y;
+    int parent_left;
+    int parent_right;
 };
 
 template <class InRegion>
@@ -68,11 +73,11 @@ std::size_t fill_region(Canvas& canvas, int seed_x, int seed_y, const Paint& pai
     }
     VisitedMap visited(clip);
     const auto open = [&](const std::uint32_t* row, int x, int y) {
-        return !visited.test(x, y) && in_region(row[x]);
+        return in_region(row[x]) && !visited.test(x, y);
     };
     const int reach = connectivity == Connectivity::Eight ? 1 : 0;
     std::size_t painted = 0;
-    std::vector<Seed> stack{{seed_x, seed_y}};
+    std::vector<Seed> stack{{seed_x, seed_y, seed_y, 1, 0}};
     while (!stack.empty()) {
         const Seed seed = stack.back();
         stack.pop_back();
@@ -94,18 +99,26 @@ std::size_t fill_region(Canvas& canvas, int seed_x, int seed_y, const Paint& pai
 
         const int scan_first = std::max(left - reach, clip.x0);
         const int scan_last = std::min(right + reach, clip.x1);
+        const auto scan = [&](int y, int first, int last) {
+            const std::uint32_t* next = canvas.row(y);
+            for (int x = first; x <= last; ++x) {
+                if (open(next, x, y)) {
+                    stack.push_back({x, y, seed.y, left, right});
+                    while (x < last && open(next, x + 1, y)) {
+                        ++x;
+                    }
+                }
+            }
+        };
         for (const int y : {seed.y - 1, seed.y + 1}) {
             if (y < clip.y0 || y > clip.y1) {
                 continue;
             }
-            const std::uint32_t* next = canvas.row(y);
-            for (int x = scan_first; x <= scan_last; ++x) {
-                if (open(next, x, y)) {
-                    stack.push_back({x, y});
-                    while (x < scan_last && open(next, x + 1, y)) {
-                        ++x;
-                    }
-                }
+            if (y == seed.parent_y) {
+                scan(y, scan_first, std::min(scan_last, seed.parent_left - 1));
+                scan(y, std::max(scan_first, seed.parent_right + 1), scan_last);
+            } else {
+                scan(y, scan_first, scan_last);
             }
         }
     }
