@@ -12,6 +12,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Sanitizers)
+include(Fuzzing)
 include(GNUInstallDirs)
 
 option(DF_BUILD_TESTS "Build the tests" ON)
@@ -41,4 +42,7 @@ if(DF_BUILD_BENCH)
 endif()
 
 add_subdirectory(tools)
+# The fuzz harness library is always built (tests/reliability replays crash inputs through
+# it); the libFuzzer executables only with DF_BUILD_FUZZERS.
+add_subdirectory(fuzz)
 add_subdirectory(packaging)

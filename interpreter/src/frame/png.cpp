@@ -11,6 +11,7 @@
 #include <array>
 #include <cerrno>
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -86,11 +87,17 @@ void write_callback(png_structp png, png_bytep data, std::size_t length) {
 
 void flush_callback(png_structp) {}
 
-enum class Stage { Done, Failed, TooLarge };
+enum class Stage { Done, Failed, TooLarge, TooShort };
+
+// Deflate cannot compress better than 1032:1 (a 258-byte match in two bits), so image data of
+// n bytes needs at least n / 1032 bytes of input.
+constexpr std::uint64_t max_deflate_ratio = 1032;
 
 struct ImageSize {
     png_uint_32 width = 0;
     png_uint_32 height = 0;
+    // Bytes left in the source after the header chunks; unknown for a pipe.
+    std::uint64_t available = UINT64_MAX;
 };
 
 // Asks libpng for 8-bit RGBA rows whatever the file holds.
@@ -132,6 +139,15 @@ Stage read_header(png_structp png, png_infop info, ImageSize* size) {
     if (size->width > png_uint_32{png_max_dimension} ||
         size->height > png_uint_32{png_max_dimension}) {
         return Stage::TooLarge;
+    }
+    // A file of a few bytes may claim 16384x16384 pixels; refuse before allocating 1 GiB for
+    // data that cannot be there. The bound leaves out the filter bytes, so it is never too high.
+    const std::uint64_t sample_bits =
+        std::uint64_t{png_get_bit_depth(png, info)} * std::uint64_t{png_get_channels(png, info)};
+    const std::uint64_t image_bytes =
+        (std::uint64_t{size->width} * size->height * sample_bits + 7) / 8;
+    if (size->available != UINT64_MAX && size->available * max_deflate_ratio < image_bytes) {
+        return Stage::TooShort;
     }
     request_rgba8(png, info);
     return Stage::Done;
@@ -259,6 +275,22 @@ void check_signature(const std::uint8_t* bytes, std::size_t size, const std::str
     throw PngError(context + "not a PNG (the PNG signature is missing)");
 }
 
+// What is left to read of the source, or UINT64_MAX if that cannot be known (a pipe).
+std::uint64_t bytes_left(const Source& source) {
+    if (source.file == nullptr) {
+        return source.size - source.offset;
+    }
+    const long here = std::ftell(source.file);
+    if (here < 0 || std::fseek(source.file, 0, SEEK_END) != 0) {
+        return UINT64_MAX;
+    }
+    const long end = std::ftell(source.file);
+    if (std::fseek(source.file, here, SEEK_SET) != 0) {
+        return UINT64_MAX; // cannot happen for a file whose end was just found
+    }
+    return end >= here ? static_cast<std::uint64_t>(end - here) : UINT64_MAX;
+}
+
 // Decodes from a source positioned just after a checked signature. `context` starts every
 // error message.
 Framebuffer decode(Source& source, const std::string& context) {
@@ -272,8 +304,17 @@ Framebuffer decode(Source& source, const std::string& context) {
     // The size check is ours (for its message); libpng's limit only has to be above it.
     png_set_user_limits(structs.png(), PNG_UINT_31_MAX, PNG_UINT_31_MAX);
     png_set_chunk_malloc_max(structs.png(), 8u << 20); // ancillary chunks, e.g. iCCP bombs
+    // That limit is a "benign" error, only a warning when reading: libpng still allocates a
+    // text chunk's declared length (up to 2 GiB for a 60-byte file; found by fuzz/run.sh png).
+    // None of these chunks changes the pixels we return, so libpng skips them unread.
+    static constexpr png_byte ignored_chunks[] = "bKGD\0cHRM\0eXIf\0gAMA\0hIST\0iCCP\0iTXt\0"
+                                                 "oFFs\0pCAL\0pHYs\0sBIT\0sCAL\0sPLT\0sRGB\0"
+                                                 "tEXt\0tIME\0zTXt";
+    png_set_keep_unknown_chunks(structs.png(), PNG_HANDLE_CHUNK_NEVER, ignored_chunks,
+                                static_cast<int>(sizeof ignored_chunks / 5));
 
     ImageSize size;
+    size.available = bytes_left(source);
     switch (guarded_read_header(structs.png(), structs.info(), &size)) {
     case Stage::Done:
         break;
@@ -283,6 +324,9 @@ Framebuffer decode(Source& source, const std::string& context) {
         throw PngError(context + "image too large: " + std::to_string(size.width) + "x" +
                        std::to_string(size.height) + " pixels, the limit is " +
                        std::to_string(png_max_dimension) + "x" + std::to_string(png_max_dimension));
+    case Stage::TooShort:
+        throw PngError(context + "truncated: too little data for a " + std::to_string(size.width) +
+                       "x" + std::to_string(size.height) + " image");
     }
 
     const int width = static_cast<int>(size.width);
