@@ -39,6 +39,16 @@ void check_radius(double r) {
     }
 }
 
+// An enum value outside its declared enumerators (only a cast makes one) is refused: the
+// interpreter and the script writer would otherwise meet a value they have no meaning for.
+template <class Enum>
+void check_enumerator(Enum value, Enum last, std::string_view what) {
+    if (static_cast<unsigned>(value) > static_cast<unsigned>(last)) {
+        fail(ErrorCode::InvalidArgument,
+             fmt::format("{} {} is not a valid value", what, static_cast<unsigned>(value)));
+    }
+}
+
 } // namespace
 
 DisplayFile::DisplayFile() : DisplayFile(Limits{}) {}
@@ -193,6 +203,7 @@ Segment& DisplayFile::settable_row(SegmentName name) {
 
 void DisplayFile::set_visibility(SegmentName name, Visibility visibility) {
     Segment& row = settable_row(name);
+    check_enumerator(visibility, Visibility::Visible, "Visibility");
     row.attributes.visibility = visibility;
     ++row.revision;
     ++revision_;
@@ -200,6 +211,7 @@ void DisplayFile::set_visibility(SegmentName name, Visibility visibility) {
 
 void DisplayFile::set_highlighting(SegmentName name, Highlighting highlighting) {
     Segment& row = settable_row(name);
+    check_enumerator(highlighting, Highlighting::On, "Highlighting");
     row.attributes.highlighting = highlighting;
     ++row.revision;
     ++revision_;
@@ -217,6 +229,7 @@ void DisplayFile::set_priority(SegmentName name, double priority) {
 
 void DisplayFile::set_detectability(SegmentName name, Detectability detectability) {
     Segment& row = settable_row(name);
+    check_enumerator(detectability, Detectability::Detectable, "Detectability");
     row.attributes.detectability = detectability;
     ++row.revision;
     ++revision_;
@@ -301,6 +314,7 @@ void DisplayFile::set_color(Color color) {
 }
 
 void DisplayFile::set_line_style(LineStyle style, std::uint16_t pattern) {
+    check_enumerator(style, LineStyle::Pattern, "Line style");
     if (style != LineStyle::Pattern) {
         pattern = 0xFFFF; // only a user style has a pattern of its own
     }
@@ -328,6 +342,7 @@ void DisplayFile::set_line_width(std::uint32_t width) {
 }
 
 void DisplayFile::set_fill(FillStyle style, Color color, std::uint64_t pattern) {
+    check_enumerator(style, FillStyle::Pattern, "Fill style");
     if (style != FillStyle::Pattern) {
         pattern = 0;
     }
@@ -342,6 +357,7 @@ void DisplayFile::set_fill(FillStyle style, Color color, std::uint64_t pattern) 
 }
 
 void DisplayFile::set_line_algorithm(LineAlgorithm algorithm) {
+    check_enumerator(algorithm, LineAlgorithm::Dda, "Line algorithm");
     if (current_.line_algorithm == algorithm) {
         return;
     }
@@ -365,6 +381,7 @@ void DisplayFile::set_text_size(std::uint32_t scale) {
 }
 
 void DisplayFile::set_text_direction(TextDirection direction) {
+    check_enumerator(direction, TextDirection::Vertical, "Text direction");
     if (current_.text_direction == direction) {
         return;
     }
@@ -373,6 +390,7 @@ void DisplayFile::set_text_direction(TextDirection direction) {
 }
 
 void DisplayFile::set_marker(MarkerType type) {
+    check_enumerator(type, MarkerType::Cross, "Marker type");
     if (current_.marker == type) {
         return;
     }
@@ -510,6 +528,9 @@ void DisplayFile::text(Point top_left, std::string_view chars) {
              fmt::format("Text is longer than {} bytes", limits_.max_text_length));
     }
     Segment& row = rows_.back();
+    if (row.text_size + chars.size() > 0xFFFFFFFFu) {
+        fail(ErrorCode::LimitExceeded, "Segment holds too much text");
+    }
     const std::size_t old_size = text_.size();
     const op::Text instruction{top_left, PoolRef{static_cast<std::uint32_t>(row.text_size),
                                                  static_cast<std::uint32_t>(chars.size())}};
