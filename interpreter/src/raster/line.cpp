@@ -1,0 +1,583 @@
+// Lines on a Canvas: device-space segments turned into integer walks, clipped by step range
+// (never by walking the invisible part), and the pixel loops for thin and wide, solid and
+// patterned, opaque and translucent lines and polylines.
+#include "raster/line.hpp"
+
+#include "clip/cohen_sutherland.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace df::raster {
+
+namespace {
+
+__extension__ using Wide = __int128;
+
+constexpr std::int64_t small_value = std::int64_t{1} << 30;
+
+// The first step k with offset(k) >= o, for 1 <= o <= rise: 2·k·rise + bias >= 2·steps·o.
+std::int64_t first_step_reaching(const LineWalk& w, std::int64_t o) {
+    if (w.steps < small_value && o < small_value) {
+        const std::int64_t numerator = 2 * w.steps * o - w.bias; // > 0 as bias <= steps
+        const std::int64_t denominator = 2 * w.rise;
+        return (numerator + denominator - 1) / denominator;
+    }
+    const Wide numerator = Wide{2} * w.steps * o - w.bias;
+    const Wide denominator = Wide{2} * w.rise;
+    return static_cast<std::int64_t>((numerator + denominator - 1) / denominator);
+}
+
+// The last step k with offset(k) <= o, for 0 <= o < rise: 2·k·rise + bias < 2·steps·(o + 1).
+std::int64_t last_step_within(const LineWalk& w, std::int64_t o) {
+    if (w.steps < small_value && o < small_value) {
+        return (2 * w.steps * (o + 1) - 1 - w.bias) / (2 * w.rise); // numerator >= 0
+    }
+    const Wide numerator = Wide{2} * w.steps * (o + 1) - 1 - w.bias;
+    return static_cast<std::int64_t>(numerator / (Wide{2} * w.rise));
+}
+
+} // namespace
+
+StepRange steps_inside(const LineWalk& w, const WideBox& box) {
+    const bool x_major = w.major_axis == Axis::X;
+    const std::int64_t major_lo = x_major ? box.x0 : box.y0;
+    const std::int64_t major_hi = x_major ? box.x1 : box.y1;
+    const std::int64_t minor_lo = x_major ? box.y0 : box.x0;
+    const std::int64_t minor_hi = x_major ? box.y1 : box.x1;
+    StepRange range{0, w.steps};
+    if (w.major_sign > 0) {
+        range.first = std::max(range.first, major_lo - w.major_start);
+        range.last = std::min(range.last, major_hi - w.major_start);
+    } else {
+        range.first = std::max(range.first, w.major_start - major_hi);
+        range.last = std::min(range.last, w.major_start - major_lo);
+    }
+    // The offsets (0 … rise) that put the minor coordinate inside the box.
+    const std::int64_t offset_lo =
+        w.minor_sign > 0 ? minor_lo - w.minor_start : w.minor_start - minor_hi;
+    const std::int64_t offset_hi =
+        w.minor_sign > 0 ? minor_hi - w.minor_start : w.minor_start - minor_lo;
+    if (range.empty() || offset_hi < 0 || offset_lo > w.rise || offset_lo > offset_hi) {
+        return {0, -1};
+    }
+    if (offset_lo > 0) {
+        range.first = std::max(range.first, first_step_reaching(w, offset_lo));
+    }
+    if (offset_hi < w.rise) {
+        range.last = std::min(range.last, last_step_within(w, offset_hi));
+    }
+    return range;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// From device-space doubles to an integer walk.
+
+enum class SegmentKind : std::uint8_t { NotFinite, Outside, Walk };
+
+struct SegmentPlan {
+    SegmentKind kind = SegmentKind::NotFinite;
+    LineWalk walk;
+    // Pattern steps from the segment's first pixel to walk step 0 (0 unless the far end was cut).
+    std::int64_t start_index = 0;
+    // Pattern steps from the segment's first pixel to its last: the walk's steps when exact;
+    // for an astronomically long segment 16 + (steps mod 16), which is all the phase needs.
+    std::int64_t length = 0;
+};
+
+bool finite(Point p) {
+    return std::isfinite(p.x) && std::isfinite(p.y);
+}
+
+bool within_exact_limit(Point p) {
+    return std::fabs(p.x) <= exact_coordinate_limit && std::fabs(p.y) <= exact_coordinate_limit;
+}
+
+// floor(v) for |v| <= 2^40 + 1; cheaper than std::floor, which may be a library call.
+std::int64_t floor_to_int64(double v) {
+    const auto truncated = static_cast<std::int64_t>(v);
+    return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+}
+
+// A whole non-negative step count given as a double, reduced to 16 + (count mod 16).
+std::int64_t reduced_steps(double count) {
+    if (!std::isfinite(count)) {
+        return 16;
+    }
+    return 16 + static_cast<std::int64_t>(std::fmod(count, 16.0));
+}
+
+SegmentPlan plan_segment(Point a, Point b, LineAlgorithm algorithm) {
+    SegmentPlan plan;
+    if (!finite(a) || !finite(b)) {
+        return plan;
+    }
+    if (within_exact_limit(a) && within_exact_limit(b)) {
+        plan.kind = SegmentKind::Walk;
+        plan.walk = line_walk(floor_to_int64(a.x), floor_to_int64(a.y), floor_to_int64(b.x),
+                              floor_to_int64(b.y), algorithm);
+        plan.length = plan.walk.steps;
+        return plan;
+    }
+    // Far end points: cut the segment to the box ±2^40, which holds every clip box with a wide
+    // margin, and walk what is left. The pattern position is carried over in double.
+    const double ax = std::floor(a.x);
+    const double ay = std::floor(a.y);
+    plan.length =
+        reduced_steps(std::max(std::fabs(std::floor(b.x) - ax), std::fabs(std::floor(b.y) - ay)));
+    constexpr double limit = exact_coordinate_limit;
+    const auto cut = clip::cohen_sutherland({a, b}, clip::Rect{-limit, -limit, limit, limit});
+    if (!cut) {
+        plan.kind = SegmentKind::Outside;
+        return plan;
+    }
+    plan.kind = SegmentKind::Walk;
+    plan.walk = line_walk(floor_to_int64(cut->a.x), floor_to_int64(cut->a.y),
+                          floor_to_int64(cut->b.x), floor_to_int64(cut->b.y), algorithm);
+    const double skipped = plan.walk.major_axis == Axis::X ? std::fabs(std::floor(cut->a.x) - ax)
+                                                           : std::fabs(std::floor(cut->a.y) - ay);
+    plan.start_index = reduced_steps(skipped);
+    return plan;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Thin (1-pixel) walks straight on the canvas memory.
+
+std::ptrdiff_t row_stride(const Canvas& canvas) {
+    return canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+}
+
+constexpr std::uint16_t rotate_left(std::uint16_t bits, int count) {
+    count &= 15;
+    return static_cast<std::uint16_t>((bits << count) | (bits >> ((16 - count) & 15)));
+}
+
+// Walks the visible steps `range` of w (every pixel inside the clip box), calling
+// pixel(std::uint32_t&) on each: the Bresenham loop with the minor step made branch-free,
+// since the step pattern of a random line is unpredictable.
+template <class Pixel>
+void walk_pixels(const Canvas& canvas, const LineWalk& w, StepRange range, Pixel&& pixel) {
+    const WalkStart start = walk_start(w, range.first);
+    const std::int64_t major = w.major_start + w.major_sign * range.first;
+    const std::int64_t minor = w.minor_start + w.minor_sign * start.offset;
+    const bool x_major = w.major_axis == Axis::X;
+    const std::int64_t x = x_major ? major : minor;
+    const std::int64_t y = x_major ? minor : major;
+    assert(canvas.clip().contains(static_cast<int>(x), static_cast<int>(y)));
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const top = canvas.row(canvas.height() - 1);
+    // Device y grows upwards, memory rows downwards.
+    std::ptrdiff_t index = (canvas.height() - 1 - y) * stride + x;
+    const std::ptrdiff_t major_delta = x_major ? w.major_sign : -w.major_sign * stride;
+    const std::ptrdiff_t minor_delta = x_major ? -w.minor_sign * stride : w.minor_sign;
+    std::int64_t count = range.last - range.first + 1;
+    if (w.rise == 0) {
+        for (; count > 0; --count, index += major_delta) {
+            pixel(top[index]);
+        }
+        return;
+    }
+    const std::int64_t two_rise = 2 * w.rise;
+    const std::int64_t two_steps = 2 * w.steps;
+    std::int64_t decision = start.decision;
+    for (; count > 0; --count) {
+        pixel(top[index]);
+        decision += two_rise;
+        const std::int64_t step = ~(decision >> 63); // all ones when decision >= 0
+        index += major_delta + (minor_delta & step);
+        decision -= two_steps & step;
+    }
+}
+
+// A horizontal span of a thin line, where a plain loop the compiler can vectorise beats the walk.
+void fill_row(Canvas& canvas, int y, int x0, int x1, std::uint32_t value) {
+    std::uint32_t* p = canvas.row(y);
+    std::fill(p + x0, p + x1 + 1, value);
+}
+
+void draw_thin(Canvas& canvas, const LineWalk& w, StepRange range, Color color,
+               std::uint16_t pattern) {
+    const std::uint32_t value = color.argb;
+    if (pattern == 0xFFFF) {
+        if (color.opaque()) {
+            if (w.rise == 0 && w.major_axis == Axis::X) {
+                const auto x0 = static_cast<int>(w.major_start + w.major_sign * range.first);
+                const auto x1 = static_cast<int>(w.major_start + w.major_sign * range.last);
+                fill_row(canvas, static_cast<int>(w.minor_start), std::min(x0, x1),
+                         std::max(x0, x1), value);
+                return;
+            }
+            walk_pixels(canvas, w, range, [value](std::uint32_t& p) { p = value; });
+        } else {
+            walk_pixels(canvas, w, range, [value](std::uint32_t& p) { p = blend_over(p, value); });
+        }
+        return;
+    }
+    std::uint16_t bits = pattern;
+    if (color.opaque()) {
+        walk_pixels(canvas, w, range, [value, &bits](std::uint32_t& p) {
+            if (bits & 0x8000u) {
+                p = value;
+            }
+            bits = rotate_left(bits, 1);
+        });
+    } else {
+        walk_pixels(canvas, w, range, [value, &bits](std::uint32_t& p) {
+            if (bits & 0x8000u) {
+                p = blend_over(p, value);
+            }
+            bits = rotate_left(bits, 1);
+        });
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where stroked pixels go: straight to the canvas, or into a coverage mask that is blended
+// once at the end. Runs handed to a writer are already inside its box.
+
+class CanvasWriter {
+public:
+    CanvasWriter(Canvas& canvas, Color color) : canvas_(canvas), color_(color) {}
+
+    const DeviceBox& box() const { return canvas_.clip(); }
+
+    void thin(const LineWalk& w, StepRange range, std::uint16_t pattern) {
+        draw_thin(canvas_, w, range, color_, pattern);
+    }
+    void row_run(int y, int x0, int x1) {
+        std::uint32_t* p = canvas_.row(y);
+        const std::uint32_t value = color_.argb;
+        if (color_.opaque()) {
+            std::fill(p + x0, p + x1 + 1, value);
+        } else {
+            for (int x = x0; x <= x1; ++x) {
+                p[x] = blend_over(p[x], value);
+            }
+        }
+    }
+    void column_run(int x, int y0, int y1) {
+        const std::ptrdiff_t stride = row_stride(canvas_);
+        std::uint32_t* p = canvas_.row(y1) + x; // the topmost pixel has the lowest address
+        const std::uint32_t value = color_.argb;
+        const bool opaque = color_.opaque();
+        for (int n = y1 - y0 + 1; n > 0; --n, p += stride) {
+            *p = opaque ? value : blend_over(*p, value);
+        }
+    }
+
+private:
+    Canvas& canvas_;
+    Color color_;
+};
+
+class MaskWriter {
+public:
+    explicit MaskWriter(DeviceBox box)
+        : box_(box), columns_(box.x1 - box.x0 + 1),
+          cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(box.y1 - box.y0 + 1),
+                 0) {}
+
+    const DeviceBox& box() const { return box_; }
+
+    void thin(const LineWalk& w, StepRange range, std::uint16_t pattern) {
+        std::uint16_t bits = pattern;
+        walk_line(w, range, [&](std::int64_t x, std::int64_t y, std::int64_t) {
+            if (bits & 0x8000u) {
+                cell(static_cast<int>(x), static_cast<int>(y)) = 1;
+            }
+            bits = rotate_left(bits, 1);
+        });
+    }
+    void row_run(int y, int x0, int x1) {
+        std::fill(&cell(x0, y), &cell(x1, y) + 1, std::uint8_t{1});
+    }
+    void column_run(int x, int y0, int y1) {
+        for (int y = y0; y <= y1; ++y) {
+            cell(x, y) = 1;
+        }
+    }
+
+    void blend_into(Canvas& canvas, Color color) const {
+        for (int y = box_.y0; y <= box_.y1; ++y) {
+            const std::uint8_t* covered = &cells_[index(box_.x0, y)];
+            std::uint32_t* p = canvas.row(y);
+            for (int x = box_.x0; x <= box_.x1; ++x, ++covered) {
+                if (*covered) {
+                    p[x] = blend_over(p[x], color.argb);
+                }
+            }
+        }
+    }
+
+private:
+    std::size_t index(int x, int y) const {
+        assert(box_.contains(x, y));
+        return static_cast<std::size_t>(y - box_.y0) * static_cast<std::size_t>(columns_) +
+               static_cast<std::size_t>(x - box_.x0);
+    }
+    std::uint8_t& cell(int x, int y) { return cells_[index(x, y)]; }
+
+    DeviceBox box_;
+    int columns_;
+    std::vector<std::uint8_t> cells_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Stroking.
+
+constexpr int max_width = 1 << 20;
+
+struct Shape {
+    std::uint16_t mask = 0xFFFF;
+    int width = 1;
+    int below = 0; // run pixels on the -minor side of the centre: (width - 1) / 2
+    int above = 0; // and on the +minor side: width / 2
+    LineAlgorithm algorithm = LineAlgorithm::Bresenham;
+
+    explicit Shape(const Stroke& stroke)
+        : mask(stroke.mask), width(std::clamp(stroke.width, 1, max_width)), below((width - 1) / 2),
+          above(width / 2), algorithm(stroke.algorithm) {}
+
+    bool bit(std::int64_t index) const { return (mask >> (15 - (index & 15))) & 1u; }
+};
+
+// Draws walk steps `steps` of w (before clipping) whose walk step 0 has pattern index
+// `first_index`.
+template <class Writer>
+void draw_walk(Writer& writer, const LineWalk& w, StepRange steps, std::int64_t first_index,
+               const Shape& shape) {
+    const DeviceBox& box = writer.box();
+    const bool x_major = w.major_axis == Axis::X;
+    WideBox target{box.x0, box.y0, box.x1, box.y1};
+    // A step is visible when any pixel of its run is; the run spans centre-below … centre+above.
+    if (x_major) {
+        target.y0 -= shape.above;
+        target.y1 += shape.below;
+    } else {
+        target.x0 -= shape.above;
+        target.x1 += shape.below;
+    }
+    StepRange visible = steps_inside(w, target);
+    visible.first = std::max(visible.first, steps.first);
+    visible.last = std::min(visible.last, steps.last);
+    if (visible.empty()) {
+        return;
+    }
+    std::uint16_t bits =
+        rotate_left(shape.mask, static_cast<int>((first_index + visible.first) & 15));
+    if (shape.width == 1) {
+        writer.thin(w, visible, bits);
+        return;
+    }
+    walk_line(w, visible, [&](std::int64_t x, std::int64_t y, std::int64_t) {
+        const bool on = bits & 0x8000u;
+        bits = rotate_left(bits, 1);
+        if (!on) {
+            return;
+        }
+        if (x_major) {
+            writer.column_run(static_cast<int>(x),
+                              static_cast<int>(std::max<std::int64_t>(y - shape.below, box.y0)),
+                              static_cast<int>(std::min<std::int64_t>(y + shape.above, box.y1)));
+        } else {
+            writer.row_run(static_cast<int>(y),
+                           static_cast<int>(std::max<std::int64_t>(x - shape.below, box.x0)),
+                           static_cast<int>(std::min<std::int64_t>(x + shape.above, box.x1)));
+        }
+    });
+}
+
+std::int64_t integer_sqrt(std::int64_t v) {
+    auto s = static_cast<std::int64_t>(std::sqrt(static_cast<double>(v)));
+    while (s * s > v) {
+        --s;
+    }
+    while ((s + 1) * (s + 1) <= v) {
+        ++s;
+    }
+    return s;
+}
+
+std::int64_t floor_div2(std::int64_t v) {
+    return v >= 0 ? v / 2 : -((1 - v) / 2);
+}
+
+// The round join at vertex pixel (vx, vy): the pixels (vx + i, vy + j), i and j in
+// -below … above, whose centres lie within width/2 of the centre of that W×W square. In
+// doubled units the centre offset of pixel i is 2i - d, d = above - below (0 or 1).
+template <class Writer>
+void draw_join(Writer& writer, std::int64_t vx, std::int64_t vy, const Shape& shape) {
+    const DeviceBox& box = writer.box();
+    const std::int64_t d = shape.above - shape.below;
+    const std::int64_t w2 = std::int64_t{shape.width} * shape.width;
+    const std::int64_t row_lo = std::max<std::int64_t>(vy - shape.below, box.y0);
+    const std::int64_t row_hi = std::min<std::int64_t>(vy + shape.above, box.y1);
+    for (std::int64_t y = row_lo; y <= row_hi; ++y) {
+        const std::int64_t dj = 2 * (y - vy) - d;
+        const std::int64_t s = integer_sqrt(w2 - dj * dj); // |2i - d| <= s
+        const std::int64_t x0 = std::max<std::int64_t>(vx - floor_div2(s - d), box.x0);
+        const std::int64_t x1 = std::min<std::int64_t>(vx + floor_div2(d + s), box.x1);
+        if (x0 <= x1) {
+            writer.row_run(static_cast<int>(y), static_cast<int>(x0), static_cast<int>(x1));
+        }
+    }
+}
+
+// The pixel a vertex names, when it has one within the exact range.
+bool vertex_pixel(Point p, std::int64_t& x, std::int64_t& y) {
+    if (!finite(p) || !within_exact_limit(p)) {
+        return false;
+    }
+    x = floor_to_int64(p.x);
+    y = floor_to_int64(p.y);
+    return true;
+}
+
+// Strokes the segments of a polyline of at least two points through a writer; `index` is the
+// pattern index of the next pixel, updated (mod 16).
+template <class Writer>
+void stroke_segments(Writer& writer, std::span<const Point> points, PolylineClosure closure,
+                     const Shape& shape, std::int64_t& index) {
+    const std::size_t count = points.size();
+    const std::size_t segments = closure == PolylineClosure::Closed ? count : count - 1;
+    const std::int64_t start_index = index;
+    bool first_finite = false;
+    bool previous_finite = false; // so the previous segment drew the vertex this one starts at
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Point a = points[i];
+        const Point b = points[(i + 1) % count];
+        const SegmentPlan plan = plan_segment(a, b, shape.algorithm);
+        if (plan.kind == SegmentKind::NotFinite) {
+            previous_finite = false;
+            continue;
+        }
+        if (i == 0) {
+            first_finite = true;
+        }
+        const bool last_segment = i + 1 == segments;
+        const std::int64_t skip_first = previous_finite ? 1 : 0;
+        const std::int64_t skip_last =
+            closure == PolylineClosure::Closed && last_segment && first_finite ? 1 : 0;
+        const std::int64_t base = index - skip_first; // pattern index of the segment's step 0
+        if (plan.kind == SegmentKind::Walk) {
+            draw_walk(writer, plan.walk, {skip_first, plan.walk.steps - skip_last},
+                      base + plan.start_index, shape);
+        }
+        const std::int64_t first = skip_first;
+        const std::int64_t last = plan.length - skip_last;
+        index = (base + std::max(last, first - 1) + 1) & 15;
+        previous_finite = true;
+
+        // The join at b, when b is an interior vertex between two drawable segments.
+        const bool interior = closure == PolylineClosure::Closed || !last_segment;
+        std::int64_t vx = 0;
+        std::int64_t vy = 0;
+        if (shape.width >= 2 && interior && finite(points[(i + 2) % count]) &&
+            vertex_pixel(b, vx, vy)) {
+            const std::int64_t vertex_index = closure == PolylineClosure::Closed && last_segment
+                                                  ? start_index
+                                                  : base + plan.length;
+            if (shape.bit(vertex_index)) {
+                draw_join(writer, vx, vy, shape);
+            }
+        }
+    }
+}
+
+// The pixels a polyline's strokes can touch, within the clip box.
+DeviceBox stroke_bounds(std::span<const Point> points, PolylineClosure closure, const Shape& shape,
+                        const DeviceBox& clip) {
+    const std::size_t count = points.size();
+    const std::size_t segments = closure == PolylineClosure::Closed ? count : count - 1;
+    std::int64_t x0 = clip.x1 + 1;
+    std::int64_t y0 = clip.y1 + 1;
+    std::int64_t x1 = clip.x0 - 1;
+    std::int64_t y1 = clip.y0 - 1;
+    for (std::size_t i = 0; i < segments; ++i) {
+        const SegmentPlan plan = plan_segment(points[i], points[(i + 1) % count], shape.algorithm);
+        if (plan.kind != SegmentKind::Walk) {
+            continue;
+        }
+        const LineWalk& w = plan.walk;
+        const std::int64_t ends[2][2] = {{w.x(0), w.y(0)}, {w.x(w.steps), w.y(w.steps)}};
+        for (const auto& end : ends) {
+            x0 = std::min(x0, end[0] - shape.above);
+            x1 = std::max(x1, end[0] + shape.above);
+            y0 = std::min(y0, end[1] - shape.above);
+            y1 = std::max(y1, end[1] + shape.above);
+        }
+    }
+    const auto clamp = [](std::int64_t v, int lo, int hi) {
+        return static_cast<int>(std::clamp<std::int64_t>(v, lo, hi));
+    };
+    if (x0 > x1 || y0 > y1) {
+        return {};
+    }
+    return intersect(
+        clip, DeviceBox{clamp(x0, clip.x0 - 1, clip.x1 + 1), clamp(y0, clip.y0 - 1, clip.y1 + 1),
+                        clamp(x1, clip.x0 - 1, clip.x1 + 1), clamp(y1, clip.y0 - 1, clip.y1 + 1)});
+}
+
+std::int64_t normalized_phase(int phase) {
+    return phase & 15;
+}
+
+} // namespace
+
+void draw_line(Canvas& canvas, Point a, Point b, Color color, LineAlgorithm algorithm) {
+    const SegmentPlan plan = plan_segment(a, b, algorithm);
+    if (plan.kind != SegmentKind::Walk) {
+        return;
+    }
+    const DeviceBox& clip = canvas.clip();
+    const StepRange visible = steps_inside(plan.walk, {clip.x0, clip.y0, clip.x1, clip.y1});
+    if (!visible.empty()) {
+        draw_thin(canvas, plan.walk, visible, color, 0xFFFF);
+    }
+}
+
+void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& phase) {
+    const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
+    if (plan.kind == SegmentKind::NotFinite) {
+        return;
+    }
+    const std::int64_t index = normalized_phase(phase);
+    if (plan.kind == SegmentKind::Walk) {
+        const Shape shape(stroke);
+        CanvasWriter writer(canvas, stroke.color);
+        // Steps of one line never overlap, so even a translucent wide line blends each pixel once.
+        draw_walk(writer, plan.walk, {0, plan.walk.steps}, index + plan.start_index, shape);
+    }
+    phase = static_cast<int>((index + plan.length + 1) & 15);
+}
+
+void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                     const Stroke& stroke, int& phase) {
+    if (points.empty()) {
+        return;
+    }
+    if (points.size() == 1) {
+        stroke_line(canvas, points[0], points[0], stroke, phase);
+        return;
+    }
+    const Shape shape(stroke);
+    std::int64_t index = normalized_phase(phase);
+    const std::size_t segments =
+        closure == PolylineClosure::Closed ? points.size() : points.size() - 1;
+    if (stroke.color.opaque() || segments == 1) {
+        CanvasWriter writer(canvas, stroke.color);
+        stroke_segments(writer, points, closure, shape, index);
+    } else {
+        // An empty bounds box still runs the pattern on.
+        MaskWriter mask(stroke_bounds(points, closure, shape, canvas.clip()));
+        stroke_segments(mask, points, closure, shape, index);
+        mask.blend_into(canvas, stroke.color);
+    }
+    phase = static_cast<int>(index);
+}
+
+} // namespace df::raster

@@ -1,0 +1,228 @@
+// Lines: integer Bresenham and DDA walkers (pure, over a plot callable), and the Canvas entry
+// points that stroke lines and polylines with a colour, a 16-bit style mask and a width.
+// Bresenham (seeds 001, 002): one pixel per major-axis step, the minor offset carried in an
+// integer decision variable. DDA (seeds 000, 001, 003): steps = max(|dx|, |dy|), the minor
+// coordinate advanced by dminor/steps per step; here that fraction is kept exactly (numerator
+// over 2·steps), so it never drifts. Both cover the same pixels from a to b as from b to a.
+#pragma once
+
+#include "raster/canvas.hpp"
+
+#include <df/attributes.hpp>
+#include <df/color.hpp>
+#include <df/geometry.hpp>
+
+#include <cassert>
+#include <cstdint>
+#include <span>
+
+namespace df::raster {
+
+enum class Axis : std::uint8_t { X, Y };
+
+// A line between integer end points a and b, walked from a to b one major-axis step at a time:
+// step k (0 … steps) is the pixel
+//     major = major_start + major_sign·k,   minor = minor_start + minor_sign·offset(k),
+//     offset(k) = floor((2·k·rise + bias) / (2·steps)),
+// that is k·rise/steps rounded to the nearest integer, a tie (exactly half-way) rounded away
+// from a when bias = steps and towards a when bias = steps - 1. The major axis is x when
+// |dx| >= |dy|. The algorithms differ only in the tie rule, which depends on the line and not
+// on the direction it is walked in, so a→b and b→a cover the same pixels:
+//   Bresenham: a tie goes to the pixel nearer the end point with the larger major coordinate
+//              (the seed walks from the left (lower) end point with "p >= 0: step").
+//   DDA:       the minor coordinate y + k·dy/steps is rounded half up, floor(v + 1/2): a tie
+//              goes to the larger minor coordinate.
+// Exact for |coordinates| <= 2^40 (offset uses 128-bit products).
+struct LineWalk {
+    std::int64_t major_start = 0;
+    std::int64_t minor_start = 0;
+    std::int64_t steps = 0; // |major delta|; the line has steps + 1 pixels
+    std::int64_t rise = 0;  // |minor delta| <= steps
+    int major_sign = 1;
+    int minor_sign = 1;
+    Axis major_axis = Axis::X;
+    std::int64_t bias = 0;
+
+    constexpr std::int64_t offset(std::int64_t k) const;
+    constexpr std::int64_t x(std::int64_t k) const {
+        return major_axis == Axis::X ? major_start + major_sign * k
+                                     : minor_start + minor_sign * offset(k);
+    }
+    constexpr std::int64_t y(std::int64_t k) const {
+        return major_axis == Axis::X ? minor_start + minor_sign * offset(k)
+                                     : major_start + major_sign * k;
+    }
+};
+
+constexpr LineWalk line_walk(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
+                             LineAlgorithm algorithm) {
+    const std::int64_t dx = x1 - x0;
+    const std::int64_t dy = y1 - y0;
+    const std::int64_t adx = dx < 0 ? -dx : dx;
+    const std::int64_t ady = dy < 0 ? -dy : dy;
+    LineWalk w;
+    if (adx >= ady) {
+        w = {x0, y0, adx, ady, dx < 0 ? -1 : 1, dy < 0 ? -1 : 1, Axis::X, 0};
+    } else {
+        w = {y0, x0, ady, adx, dy < 0 ? -1 : 1, dx < 0 ? -1 : 1, Axis::Y, 0};
+    }
+    const bool ties_away_from_a =
+        algorithm == LineAlgorithm::Bresenham ? w.major_sign > 0 : w.minor_sign > 0;
+    w.bias = ties_away_from_a ? w.steps : w.steps - 1;
+    return w;
+}
+
+// The state of a walk at step k: the minor offset, and the decision variable
+// (2·k·rise + bias) mod (2·steps) - 2·steps, which reaches 0 when the next minor step is due.
+// O(1) for any k (128-bit arithmetic where 64 bits could overflow).
+struct WalkStart {
+    std::int64_t offset = 0;
+    std::int64_t decision = 0;
+};
+
+constexpr WalkStart walk_start(const LineWalk& w, std::int64_t k) {
+    if (w.steps == 0) {
+        return {0, 0};
+    }
+    const std::int64_t two_steps = 2 * w.steps;
+    if (k == 0) {
+        return {0, w.bias - two_steps};
+    }
+    constexpr std::int64_t small = std::int64_t{1} << 30;
+    if (k < small && w.rise < small) {
+        const std::int64_t numerator = 2 * k * w.rise + w.bias;
+        return {numerator / two_steps, numerator % two_steps - two_steps};
+    }
+    __extension__ using Wide = __int128;
+    const Wide numerator = Wide{2} * k * w.rise + w.bias;
+    return {static_cast<std::int64_t>(numerator / two_steps),
+            static_cast<std::int64_t>(numerator % two_steps) - two_steps};
+}
+
+constexpr std::int64_t LineWalk::offset(std::int64_t k) const {
+    return walk_start(*this, k).offset;
+}
+
+// Steps first … last (inclusive) of a walk.
+struct StepRange {
+    std::int64_t first = 0;
+    std::int64_t last = -1;
+
+    constexpr bool empty() const { return first > last; }
+    friend constexpr bool operator==(const StepRange&, const StepRange&) = default;
+};
+
+// An inclusive integer box, wide enough for unclipped lines.
+struct WideBox {
+    std::int64_t x0 = 0;
+    std::int64_t y0 = 0;
+    std::int64_t x1 = -1;
+    std::int64_t y1 = -1;
+};
+
+// The steps of w whose pixels lie in box: an interval, since both coordinates are monotone in
+// k. O(1): the first and last steps are found by inverting offset(), not by walking.
+StepRange steps_inside(const LineWalk& w, const WideBox& box);
+
+// Walks steps range.first … range.last of w, calling plot(x, y, k) with int64 coordinates.
+// The loop is the seeds' Bresenham loop; the decision variable of the first step is computed
+// in O(1), so a clipped walk starts where the visible part starts.
+template <class Plot>
+constexpr void walk_line(const LineWalk& w, StepRange range, Plot&& plot) {
+    if (range.empty()) {
+        return;
+    }
+    assert(range.first >= 0 && range.last <= w.steps);
+    const WalkStart start = walk_start(w, range.first);
+    std::int64_t major = w.major_start + w.major_sign * range.first;
+    std::int64_t minor = w.minor_start + w.minor_sign * start.offset;
+    const std::int64_t two_rise = 2 * w.rise;
+    const std::int64_t two_steps = 2 * w.steps;
+    std::int64_t decision = start.decision;
+    for (std::int64_t k = range.first;; ++k) {
+        if (w.major_axis == Axis::X) {
+            plot(major, minor, k);
+        } else {
+            plot(minor, major, k);
+        }
+        if (k == range.last) {
+            break;
+        }
+        major += w.major_sign;
+        decision += two_rise;
+        if (decision >= 0) {
+            minor += w.minor_sign;
+            decision -= two_steps;
+        }
+    }
+}
+
+// Bresenham's line from (x0, y0) to (x1, y1), both end points included, calling plot(x, y) in
+// order from (x0, y0).
+template <class Plot>
+constexpr void bresenham_line(int x0, int y0, int x1, int y1, Plot&& plot) {
+    const LineWalk w = line_walk(x0, y0, x1, y1, LineAlgorithm::Bresenham);
+    walk_line(w, {0, w.steps}, [&](std::int64_t x, std::int64_t y, std::int64_t) {
+        plot(static_cast<int>(x), static_cast<int>(y));
+    });
+}
+
+// The DDA line from (x0, y0) to (x1, y1), both end points included, calling plot(x, y) in order
+// from (x0, y0): pixel k is (x0 + k·dx/steps, y0 + k·dy/steps) rounded half up.
+template <class Plot>
+constexpr void dda_line(int x0, int y0, int x1, int y1, Plot&& plot) {
+    const LineWalk w = line_walk(x0, y0, x1, y1, LineAlgorithm::Dda);
+    walk_line(w, {0, w.steps}, [&](std::int64_t x, std::int64_t y, std::int64_t) {
+        plot(static_cast<int>(x), static_cast<int>(y));
+    });
+}
+
+// Canvas entry points. Points are device-space doubles; a point names pixel (floor x, floor y)
+// and the line's pixels are those of the walk between the two named pixels, whatever the clip
+// box: clipping keeps exactly the pixels of the unclipped line that fall inside the box, with
+// the same pattern phases. Exact while |coordinates| <= 2^40 (exact_coordinate_limit); end
+// points farther out are first clipped in double to the box ±2^40 (then the pixels and the
+// phase are those of the clipped segment, an approximation). A segment with a NaN or infinite
+// coordinate draws nothing and uses no pattern steps. Nothing is ever written outside the
+// canvas's clip box.
+
+inline constexpr double exact_coordinate_limit = 1099511627776.0; // 2^40
+
+enum class PolylineClosure : std::uint8_t { Open, Closed };
+
+// How a line is stroked. mask: BGI's 16-bit line style, bit 15 first, one bit per pixel step
+// (a step of a wide line is its whole run). width >= 1 (smaller counts as 1; more than 2^20 as
+// 2^20): each step is a run of `width` pixels across the major axis (a vertical run for an
+// x-major line), from centre - (width-1)/2 to centre + width/2, so an even width puts the extra
+// pixel on the +y (x-major) or +x (y-major) side. Ends are butt ends (the end point's run);
+// polyline corners get a round join: the pixels whose centres lie within width/2 of the centre
+// of the end point's W×W square, drawn when the corner pixel's style bit is set.
+struct Stroke {
+    Color color = colors::white;
+    std::uint16_t mask = 0xFFFF;
+    int width = 1;
+    LineAlgorithm algorithm = LineAlgorithm::Bresenham;
+};
+
+// A 1-pixel solid line from a to b (both end points included). Opaque colours are written,
+// translucent ones blended (source over); no pixel of one line is visited twice.
+void draw_line(Canvas& canvas, Point a, Point b, Color color,
+               LineAlgorithm algorithm = LineAlgorithm::Bresenham);
+
+// A stroked line from a to b. phase (taken mod 16) is the pattern index of a's pixel: step k
+// uses bit 15 - (phase + k) mod 16 of the mask. On return phase is the index after b's pixel,
+// (phase + steps + 1) mod 16, so the pattern runs on into the next line.
+void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& phase);
+
+// A stroked polyline through points (Closed adds the segment from the last point back to the
+// first). Each vertex pixel is drawn once: segments after the first leave out their first pixel
+// and a closed polyline's last segment its last one too, and the pattern runs on continuously:
+// the first pixel has index phase, and on return phase is the index after the last pixel drawn.
+// Interior vertices (every vertex when closed) get the round join when width >= 2. A
+// translucent polyline of two or more segments is first rasterized into a coverage mask over
+// its bounding box (clipped), then every covered pixel is blended exactly once, joins and
+// self-crossings included. One point draws that point's pixel (its run when wide).
+void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                     const Stroke& stroke, int& phase);
+
+} // namespace df::raster
