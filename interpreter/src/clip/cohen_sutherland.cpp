@@ -2,48 +2,58 @@
 #include "clip/cohen_sutherland.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace df::clip {
 
 namespace {
 
-// The fraction of the way from p to q at which coordinate value v is reached, with p and q
-// on different sides of v (or q on it). Halving before subtracting keeps differences of
-// coordinates near ±DBL_MAX finite; the division is then exact to rounding either way.
-double crossing_fraction(double p, double q, double v) {
-    const double span = q - p;
-    if (std::isfinite(span)) {
-        return (v - p) / span;
+// q - p, halved when the full difference would overflow (|p|, |q| near DBL_MAX); `scale`
+// says which.
+double difference(double p, double q, double& scale) {
+    const double d = q - p;
+    if (std::isfinite(d)) {
+        scale = 1.0;
+        return d;
     }
-    return (0.5 * v - 0.5 * p) / (0.5 * q - 0.5 * p);
+    scale = 0.5;
+    return 0.5 * q - 0.5 * p;
 }
 
-// p + t·(q - p) for t in [0, 1], written so that it cannot overflow when q - p would.
-double interpolate(double p, double q, double t) {
-    const double span = q - p;
-    if (std::isfinite(span)) {
-        return p + t * span;
+// The coordinate `other` of the point where the line through p and q reaches `value` in
+// coordinate `along` (p and q on different sides of value, or one of them on it). It is
+// interpolated from the end point nearer to the crossing, so the result is precise to rounding
+// relative to that end point (a far end point then costs no precision), and cannot overflow.
+double crossing(Point p, Point q, double value, double Point::*along, double Point::*other) {
+    if (std::fabs(q.*along - value) < std::fabs(p.*along - value)) {
+        std::swap(p, q);
     }
-    return p * (1.0 - t) + q * t;
+    double scale_along = 1.0;
+    double scale_other = 1.0;
+    const double span_along = difference(p.*along, q.*along, scale_along);
+    const double span_other = difference(p.*other, q.*other, scale_other);
+    // t in [0, 1/2] of the way from p to q
+    const double t = (scale_along * value - scale_along * p.*along) / span_along;
+    return p.*other + t * span_other / scale_other;
 }
 
 bool finite(Point p) {
     return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
-// Moves the outside end point `from` (code `code`) along the line towards `to` onto the
+// Moves the outside end point `from` (code `code`) along the line through from and to onto the
 // boundary that the lowest set bit of `code` names, in the seed's order L, R, B, T.
 Point clip_to_boundary(Point from, Point to, RegionCode code, const Rect& r) {
     if (code & region::left) {
-        return {r.xmin, interpolate(from.y, to.y, crossing_fraction(from.x, to.x, r.xmin))};
+        return {r.xmin, crossing(from, to, r.xmin, &Point::x, &Point::y)};
     }
     if (code & region::right) {
-        return {r.xmax, interpolate(from.y, to.y, crossing_fraction(from.x, to.x, r.xmax))};
+        return {r.xmax, crossing(from, to, r.xmax, &Point::x, &Point::y)};
     }
     if (code & region::bottom) {
-        return {interpolate(from.x, to.x, crossing_fraction(from.y, to.y, r.ymin)), r.ymin};
+        return {crossing(from, to, r.ymin, &Point::y, &Point::x), r.ymin};
     }
-    return {interpolate(from.x, to.x, crossing_fraction(from.y, to.y, r.ymax)), r.ymax};
+    return {crossing(from, to, r.ymax, &Point::y, &Point::x), r.ymax};
 }
 
 } // namespace

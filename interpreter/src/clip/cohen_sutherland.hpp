@@ -69,9 +69,11 @@ struct Segment {
 // The part of `segment` inside `rect`, oriented like `segment` (the clipped a is on the a
 // side), or nullopt when nothing of it is inside. An end point inside is returned bit for bit;
 // a clipped end point lies exactly on the boundary it was clipped to. Any non-finite coordinate
-// (NaN, ±inf) rejects the segment. Every finite input is handled without overflow (1e300 and
-// -1e300 end points clip correctly). A segment that only grazes a corner within rounding may
-// be rejected.
+// (NaN, ±inf) rejects the segment. Any finite input is handled without overflow; each
+// intersection is interpolated from the end point nearer to it, so one far end point (1e300)
+// costs no precision, but a segment between two astronomically far points is only as well
+// placed as double rounding at their magnitude allows. A segment that only grazes a corner
+// within rounding may be rejected.
 std::optional<Segment> cohen_sutherland(const Segment& segment, const Rect& rect);
 
 } // namespace df::clip

@@ -302,6 +302,9 @@ public:
     }
 
     void blend_into(Canvas& canvas, Color color) const {
+        if (box_.empty()) {
+            return;
+        }
         for (int y = box_.y0; y <= box_.y1; ++y) {
             const std::uint8_t* covered = &cells_[index(box_.x0, y)];
             std::uint32_t* p = canvas.row(y);
