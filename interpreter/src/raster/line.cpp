@@ -193,6 +193,31 @@ void walk_pixels(const Canvas& canvas, const LineWalk& w, StepRange range, Pixel
     }
 }
 
+// The whole of an opaque solid walk that lies inside the clip box: the loop of walk_pixels
+// with nothing else in the way, for short lines where set-up time counts.
+void opaque_walk(const Canvas& canvas, const LineWalk& w, std::uint32_t value) {
+    const bool x_major = w.major_axis == Axis::X;
+    const std::ptrdiff_t stride = row_stride(canvas);
+    const std::int64_t x = x_major ? w.major_start : w.minor_start;
+    const std::int64_t y = x_major ? w.minor_start : w.major_start;
+    std::uint32_t* const top = canvas.row(canvas.height() - 1);
+    std::ptrdiff_t index = (canvas.height() - 1 - y) * stride + x;
+    const std::ptrdiff_t x_delta = x_major ? w.major_sign : w.minor_sign;
+    const std::ptrdiff_t y_delta = -(x_major ? w.minor_sign : w.major_sign) * stride;
+    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
+    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
+    const std::int64_t two_rise = 2 * w.rise;
+    const std::int64_t two_steps = 2 * w.steps;
+    std::int64_t decision = w.bias - two_steps;
+    for (std::int64_t count = w.steps + 1; count > 0; --count) {
+        top[index] = value;
+        decision += two_rise;
+        const std::int64_t step = ~(decision >> 63);
+        index += major_delta + (minor_delta & step);
+        decision -= two_steps & step;
+    }
+}
+
 // A horizontal span of a thin line, where a plain loop the compiler can vectorise beats the walk.
 void fill_row(Canvas& canvas, int y, int x0, int x1, std::uint32_t value) {
     std::uint32_t* p = canvas.row(y);
@@ -529,21 +554,63 @@ std::int64_t normalized_phase(int phase) {
     return phase & 15;
 }
 
+bool inside(const DeviceBox& box, std::int64_t x, std::int64_t y) {
+    return x >= box.x0 && x <= box.x1 && y >= box.y0 && y <= box.y1;
+}
+
+// The solid 1-pixel line, with a short path for the common case: end points in the exact
+// range, and (then no step range is needed) both inside the clip box. Returns the pattern
+// steps the line spans (see SegmentPlan::length), or -1 when it is not finite.
+std::int64_t solid_thin_line(Canvas& canvas, Point a, Point b, Color color,
+                             LineAlgorithm algorithm) {
+    const DeviceBox& clip = canvas.clip();
+    const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
+    // Also false for NaN and infinities.
+    if (within_exact_limit(a) && within_exact_limit(b)) {
+        const std::int64_t x0 = floor_to_int64(a.x);
+        const std::int64_t y0 = floor_to_int64(a.y);
+        const std::int64_t x1 = floor_to_int64(b.x);
+        const std::int64_t y1 = floor_to_int64(b.y);
+        const LineWalk w = line_walk(x0, y0, x1, y1, algorithm);
+        // A line lies within the bounding box of its end points.
+        StepRange range{0, w.steps};
+        if (!inside(clip, x0, y0) || !inside(clip, x1, y1)) {
+            range = steps_inside(w, box);
+        }
+        if (range.first == 0 && range.last == w.steps && color.opaque() && w.rise != 0) {
+            opaque_walk(canvas, w, color.argb);
+        } else if (!range.empty()) {
+            draw_thin(canvas, w, range, color, 0xFFFF);
+        }
+        return w.steps;
+    }
+    const SegmentPlan plan = plan_segment(a, b, algorithm);
+    if (plan.kind == SegmentKind::NotFinite) {
+        return -1;
+    }
+    if (plan.kind == SegmentKind::Walk) {
+        const StepRange range = steps_inside(plan.walk, box);
+        if (!range.empty()) {
+            draw_thin(canvas, plan.walk, range, color, 0xFFFF);
+        }
+    }
+    return plan.length;
+}
+
 } // namespace
 
 void draw_line(Canvas& canvas, Point a, Point b, Color color, LineAlgorithm algorithm) {
-    const SegmentPlan plan = plan_segment(a, b, algorithm);
-    if (plan.kind != SegmentKind::Walk) {
-        return;
-    }
-    const DeviceBox& clip = canvas.clip();
-    const StepRange visible = steps_inside(plan.walk, {clip.x0, clip.y0, clip.x1, clip.y1});
-    if (!visible.empty()) {
-        draw_thin(canvas, plan.walk, visible, color, 0xFFFF);
-    }
+    solid_thin_line(canvas, a, b, color, algorithm);
 }
 
 void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& phase) {
+    if (stroke.mask == 0xFFFF && stroke.width <= 1) {
+        const std::int64_t length = solid_thin_line(canvas, a, b, stroke.color, stroke.algorithm);
+        if (length >= 0) {
+            phase = static_cast<int>((normalized_phase(phase) + length + 1) & 15);
+        }
+        return;
+    }
     const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
     if (plan.kind == SegmentKind::NotFinite) {
         return;

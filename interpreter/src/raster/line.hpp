@@ -60,12 +60,18 @@ constexpr LineWalk line_walk(std::int64_t x0, std::int64_t y0, std::int64_t x1, 
     const std::int64_t dy = y1 - y0;
     const std::int64_t adx = dx < 0 ? -dx : dx;
     const std::int64_t ady = dy < 0 ? -dy : dy;
+    const int sx = dx < 0 ? -1 : 1;
+    const int sy = dy < 0 ? -1 : 1;
+    // Selects rather than two branches: the orientation of a random line is unpredictable.
+    const bool x_major = adx >= ady;
     LineWalk w;
-    if (adx >= ady) {
-        w = {x0, y0, adx, ady, dx < 0 ? -1 : 1, dy < 0 ? -1 : 1, Axis::X, 0};
-    } else {
-        w = {y0, x0, ady, adx, dy < 0 ? -1 : 1, dx < 0 ? -1 : 1, Axis::Y, 0};
-    }
+    w.major_start = x_major ? x0 : y0;
+    w.minor_start = x_major ? y0 : x0;
+    w.steps = x_major ? adx : ady;
+    w.rise = x_major ? ady : adx;
+    w.major_sign = x_major ? sx : sy;
+    w.minor_sign = x_major ? sy : sx;
+    w.major_axis = x_major ? Axis::X : Axis::Y;
     const bool ties_away_from_a =
         algorithm == LineAlgorithm::Bresenham ? w.major_sign > 0 : w.minor_sign > 0;
     w.bias = ties_away_from_a ? w.steps : w.steps - 1;
