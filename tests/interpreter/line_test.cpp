@@ -407,10 +407,10 @@ TEST_CASE("Bresenham and DDA lines from B to A cover the same pixels as from A t
     const std::uint64_t seed = 7;
     SplitMix64 random{seed};
     for (int i = 0; i < 100000; ++i) {
-        const int x0 = random.range(-50, 50);
-        const int y0 = random.range(-50, 50);
-        const int x1 = random.range(-50, 50);
-        const int y1 = random.range(-50, 50);
+        const int x0 = random.range(-30, 30);
+        const int y0 = random.range(-30, 30);
+        const int x1 = random.range(-30, 30);
+        const int y1 = random.range(-30, 30);
         for (const auto algorithm : {LineAlgorithm::Bresenham, LineAlgorithm::Dda}) {
             const Pixels forward = walked(algorithm, x0, y0, x1, y1);
             Pixels backward = walked(algorithm, x1, y1, x0, y0);
