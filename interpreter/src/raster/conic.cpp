@@ -1,0 +1,1032 @@
+// Conics: closed-form rows of the midpoint circle and ellipse, arc ranges and end points, and the
+// Canvas entry points (outlines, fills, thick rings, arcs, pie slices, sectors).
+//
+// Small conics are walked with the seeds' algorithms (conic.hpp); large ones (radius above
+// walk_radius_limit) only compute the rows the clip box can see, each in O(1) from the closed
+// forms below, which give the same pixels (proved in docs/algorithms/conics.md, tested in
+// conic_test.cpp). Arcs and wedges select pixels by angle with bisection along each row, where
+// the angle is monotonic.
+#include "raster/conic.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+namespace df::raster {
+
+namespace {
+
+using detail::int128;
+using i64 = std::int64_t;
+
+// floor(sqrt(v)) for 0 <= v < 2^63.
+i64 floor_sqrt(i64 v) {
+    if (v <= 0) {
+        return 0;
+    }
+    i64 s = static_cast<i64>(std::sqrt(static_cast<double>(v)));
+    while (s > 0 && s * s > v) {
+        --s;
+    }
+    while ((s + 1) * (s + 1) <= v) {
+        ++s;
+    }
+    return s;
+}
+
+// Smallest s >= 0 with s * s >= v.
+i64 ceil_sqrt(i64 v) {
+    const i64 s = floor_sqrt(v);
+    return s * s < v ? s + 1 : s;
+}
+
+// floor(sqrt(v)) for 0 <= v < 2^126.
+i64 floor_sqrt(int128 v) {
+    if (v <= 0) {
+        return 0;
+    }
+    i64 s = static_cast<i64>(std::sqrt(static_cast<long double>(v)));
+    if (s > 0) {
+        // One Newton step, in case long double is no wider than double (valgrind).
+        s = static_cast<i64>((s + v / s) / 2);
+    }
+    while (s > 0 && int128{s} * s > v) {
+        --s;
+    }
+    while (int128{s + 1} * (s + 1) <= v) {
+        ++s;
+    }
+    return s;
+}
+
+i64 ceil_sqrt(int128 v) {
+    const i64 s = floor_sqrt(v);
+    return int128{s} * s < v ? s + 1 : s;
+}
+
+// floor(a / b) and ceil(a / b) for b > 0.
+template <class T>
+T floor_div(T a, T b) {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+template <class T>
+T ceil_div(T a, T b) {
+    return -floor_div<T>(-a, b);
+}
+
+int saturate(i64 v) {
+    return static_cast<int>(
+        std::clamp<i64>(v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+}
+
+int clamp_radius(int r) {
+    return std::min(r, max_conic_radius);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Angles
+
+ArcRange ArcRange::from_degrees(double start_degrees, double end_degrees) {
+    ArcRange range;
+    if (!std::isfinite(start_degrees) || !std::isfinite(end_degrees)) {
+        return range;
+    }
+    double start = std::fmod(start_degrees, 360.0);
+    if (start < 0.0) {
+        start += 360.0;
+    }
+    if (start >= 360.0) {
+        start = 0.0;
+    }
+    range.start = start;
+    double sweep = end_degrees - start_degrees;
+    if (!std::isfinite(sweep)) {
+        sweep = sweep > 0.0 ? 360.0 : 0.0;
+    }
+    if (sweep >= 360.0) {
+        range.full = true;
+        range.end = start + 360.0;
+        return range;
+    }
+    if (sweep < 0.0) {
+        sweep = std::fmod(sweep, 360.0);
+        if (sweep < 0.0) {
+            sweep += 360.0;
+        }
+        if (sweep >= 360.0) {
+            sweep = 0.0;
+        }
+    }
+    range.end = start + sweep;
+    if (range.end - 360.0 >= range.start) {
+        // A sweep a rounding short of 360: the two plain intervals would share a pixel.
+        range.full = true;
+    }
+    return range;
+}
+
+double polar_angle(std::int64_t dx, std::int64_t dy) {
+    double t =
+        std::atan2(static_cast<double>(dy), static_cast<double>(dx)) * (180.0 / std::numbers::pi);
+    if (t < 0.0) {
+        t += 360.0;
+    }
+    return t >= 360.0 ? 0.0 : t;
+}
+
+double elliptic_angle(std::int64_t dx, std::int64_t dy, std::int64_t rx, std::int64_t ry) {
+    if (rx == ry || rx == 0 || ry == 0) {
+        return polar_angle(dx, dy);
+    }
+    double t = std::atan2(static_cast<double>(dy) * static_cast<double>(rx),
+                          static_cast<double>(dx) * static_cast<double>(ry)) *
+               (180.0 / std::numbers::pi);
+    if (t < 0.0) {
+        t += 360.0;
+    }
+    return t >= 360.0 ? 0.0 : t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed forms
+
+QuadrantRun circle_quadrant_run(std::int64_t radius, std::int64_t y) {
+    assert(radius >= 0 && radius <= max_conic_radius && y >= 0 && y <= radius);
+    // Y(x) = round(sqrt(r^2 - x^2)) is the y with y^2 - y < r^2 - x^2 <= y^2 + y.
+    const i64 d = radius * radius - y * y;
+    i64 round_root = floor_sqrt(d);
+    if (d > round_root * round_root + round_root) {
+        ++round_root;
+    }
+    QuadrantRun run{y, std::numeric_limits<i64>::max(), std::numeric_limits<i64>::min()};
+    // The second octant's pixel of this row: (Y(y), y) when y <= Y(y).
+    if (y <= round_root) {
+        run.left = run.right = round_root;
+    }
+    // First-octant pixels of this row: Y(x) == y, i.e. d - y <= x^2 < d + y, and x <= y.
+    const i64 lo = ceil_sqrt(std::max<i64>(0, d - y));
+    const i64 hi = std::min(ceil_sqrt(d + y) - 1, y);
+    if (lo <= hi) {
+        run.left = std::min(run.left, lo);
+        run.right = std::max(run.right, hi);
+    }
+    assert(run.left <= run.right);
+    return run;
+}
+
+EllipseQuadrant::EllipseQuadrant(std::int64_t rx, std::int64_t ry) : rx_(rx), ry_(ry) {
+    assert(rx >= 0 && ry >= 0 && rx <= max_conic_radius && ry <= max_conic_radius);
+    if (rx == 0 || ry == 0) {
+        return;
+    }
+    // Region 1 continues from a point while 2 ry^2 x < 2 rx^2 y. Along the rounded curve that
+    // predicate is true and then false, so bisection finds the last point it holds at.
+    const int128 rx2 = int128{rx} * rx;
+    const int128 ry2 = int128{ry} * ry;
+    auto continues = [&](i64 x) {
+        return ry2 * x < rx2 * region1_height(x);
+    };
+    i64 lo = 0;
+    i64 hi = rx - 1;
+    while (lo < hi) {
+        const i64 mid = lo + (hi - lo + 1) / 2;
+        if (continues(mid)) {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    // The seed's last region-1 step, from (lo, y) with p = 4 f(lo + 1, y - 1/2). This one step
+    // may leave the rounded curve (where it is steeper than 1), so it is taken as the seed does.
+    const i64 y = region1_height(lo);
+    const int128 x2 = 2 * int128{lo} + 2;
+    const int128 y2 = 2 * int128{y} - 1;
+    const int128 p = ry2 * x2 * x2 + rx2 * y2 * y2 - 4 * rx2 * ry2;
+    end_x_ = lo + 1;
+    end_y_ = p < 0 ? y : y - 1;
+    before_end_y_ = y;
+    // Region 2 moves x one column at most per row, towards region2_target(y). Below the row where
+    // the curve's slope is 1 the target itself moves one column at most per row, so from there
+    // on region 2 either waits for the target (ahead) or chases it (behind) in closed form. The
+    // rows between are walked (at most one in practice, see the tests).
+    const i64 slope_one_row = floor_sqrt(ry2 * ry2 / (rx2 + ry2));
+    follow_y_ = end_y_;
+    follow_x_ = end_x_;
+    while (follow_y_ > slope_one_row && follow_y_ > 0) {
+        --follow_y_;
+        if (follow_x_ < region2_target(follow_y_)) {
+            ++follow_x_;
+        }
+    }
+    follow_ahead_ = follow_x_ >= region2_target(follow_y_);
+}
+
+// The y region 1 takes in column x (0 <= x < rx): the curve's height h rounded with ties down,
+// i.e. the smallest y >= 0 with f(x, y + 1/2) >= 0.
+std::int64_t EllipseQuadrant::region1_height(std::int64_t x) const {
+    const int128 rx2 = int128{rx_} * rx_;
+    const int128 g = ceil_div<int128>(4 * int128{ry_} * ry_ * (rx2 - int128{x} * x), rx2);
+    const i64 c = ceil_sqrt(g); // 2y + 1 >= c
+    return c / 2;
+}
+
+// The x region 2 aims at in row y: the largest x with f(x - 1/2, y) <= 0 (ties outwards).
+std::int64_t EllipseQuadrant::region2_target(std::int64_t y) const {
+    const int128 ry2 = int128{ry_} * ry_;
+    const int128 h = 4 * int128{rx_} * rx_ * (ry2 - int128{y} * y);
+    return (floor_sqrt(h / ry2) + 1) / 2;
+}
+
+// Smallest x whose column height is at most y: f(x, y + 1/2) >= 0.
+std::int64_t EllipseQuadrant::region1_left(std::int64_t y) const {
+    const int128 rx2 = int128{rx_} * rx_;
+    const int128 ry2 = int128{ry_} * ry_;
+    const int128 b = 4 * rx2 * ry2 - rx2 * (2 * int128{y} + 1) * (2 * int128{y} + 1);
+    if (b <= 0) {
+        return 0;
+    }
+    return ceil_sqrt(ceil_div<int128>(b, 4 * ry2));
+}
+
+// Largest x whose column height is at least y: f(x, y - 1/2) < 0; -1 if none.
+std::int64_t EllipseQuadrant::region1_right(std::int64_t y) const {
+    const int128 rx2 = int128{rx_} * rx_;
+    const int128 ry2 = int128{ry_} * ry_;
+    const int128 a = 4 * rx2 * ry2 - rx2 * (2 * int128{y} - 1) * (2 * int128{y} - 1);
+    if (a <= 0) {
+        return -1;
+    }
+    return floor_sqrt((a - 1) / (4 * ry2));
+}
+
+QuadrantRun EllipseQuadrant::run(std::int64_t y) const {
+    assert(y >= 0 && y <= ry_);
+    if (rx_ == 0) {
+        return {y, 0, 0};
+    }
+    if (ry_ == 0) {
+        return {0, 0, rx_};
+    }
+    if (y > end_y_) {
+        return {y, region1_left(y), std::min(region1_right(y), end_x_ - 1)};
+    }
+    if (y == end_y_) {
+        const i64 left = before_end_y_ == end_y_ ? region1_left(y) : end_x_;
+        return {y, left, y == 0 ? rx_ : end_x_};
+    }
+    i64 x = 0;
+    if (y >= follow_y_) {
+        x = end_x_;
+        for (i64 row = end_y_ - 1; row >= y; --row) {
+            if (x < region2_target(row)) {
+                ++x;
+            }
+        }
+    } else if (follow_ahead_) {
+        x = std::max(follow_x_, region2_target(y));
+    } else {
+        x = std::min(follow_x_ + (follow_y_ - y), region2_target(y));
+    }
+    return {y, x, x};
+}
+
+QuadrantRun RadiusLine::row(std::int64_t y) const {
+    const i64 adx = dx < 0 ? -dx : dx;
+    const i64 ady = dy < 0 ? -dy : dy;
+    const i64 n = std::max(adx, ady);
+    const QuadrantRun none{y, 0, -1};
+    if (y != 0 && (dy == 0 || (y > 0) != (dy > 0))) {
+        return none;
+    }
+    if (n == 0) {
+        return y == 0 ? QuadrantRun{0, 0, 0} : none;
+    }
+    const i64 k = y < 0 ? -y : y;
+    if (ady >= adx) {
+        if (k > n) {
+            return none;
+        }
+        // i * m / n rounded half down: ceil((2 i m - n) / 2n).
+        const i64 x = ceil_div<i64>(2 * k * adx - n, 2 * n);
+        return dx < 0 ? QuadrantRun{y, -x, -x} : QuadrantRun{y, x, x};
+    }
+    if (k > ady) {
+        return none;
+    }
+    i64 first = 0;
+    i64 last = n;
+    if (ady != 0) {
+        // Steps i whose rounded minor offset is k: 2nk - n < 2 i m <= 2nk + n.
+        first = std::max<i64>(0, floor_div<i64>(2 * n * k - n, 2 * ady) + 1);
+        last = std::min(n, floor_div<i64>(2 * n * k + n, 2 * ady));
+    }
+    if (first > last) {
+        return none;
+    }
+    return dx < 0 ? QuadrantRun{y, -last, -first} : QuadrantRun{y, first, last};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shapes: what the entry points need of a circle or an ellipse.
+
+namespace {
+
+struct CircleRows {
+    i64 radius;
+    QuadrantRun run(i64 y) const { return circle_quadrant_run(radius, y); }
+};
+
+struct CircleConic {
+    i64 radius;
+    i64 top() const { return radius; }
+    bool walkable() const { return radius <= walk_radius_limit; }
+    template <class Emit>
+    void walk_runs(Emit& emit) const {
+        circle_quadrant_runs(static_cast<int>(radius), emit);
+    }
+    CircleRows rows() const { return {radius}; }
+    double angle(i64 x, i64 y) const { return polar_angle(x, y); }
+    bool degenerate() const { return radius == 0; }
+    i64 radius_x() const { return radius; }
+    i64 radius_y() const { return radius; }
+};
+
+struct EllipseConic {
+    i64 rx;
+    i64 ry;
+    i64 top() const { return ry; }
+    bool walkable() const { return rx <= walk_radius_limit && ry <= walk_radius_limit; }
+    template <class Emit>
+    void walk_runs(Emit& emit) const {
+        ellipse_quadrant_runs(static_cast<int>(rx), static_cast<int>(ry), emit);
+    }
+    EllipseQuadrant rows() const { return {rx, ry}; }
+    double angle(i64 x, i64 y) const { return elliptic_angle(x, y, rx, ry); }
+    bool degenerate() const { return rx == 0 || ry == 0; }
+    i64 radius_x() const { return rx; }
+    i64 radius_y() const { return ry; }
+};
+
+// Calls row(y) for every quadrant row y in [0, top] such that row cy + y or cy - y is in the
+// clip box.
+template <class Row>
+void for_each_visible_quadrant_row(i64 top, const DeviceBox& clip, i64 cy, Row&& row) {
+    const i64 lo = std::max<i64>(clip.y0 - cy, -top);
+    const i64 hi = std::min<i64>(clip.y1 - cy, top);
+    if (lo > hi) {
+        return;
+    }
+    i64 first = 0;
+    i64 last = 0;
+    if (lo >= 0) {
+        first = lo;
+        last = hi;
+    } else if (hi <= 0) {
+        first = -hi;
+        last = -lo;
+    } else {
+        last = std::max(hi, -lo);
+    }
+    for (i64 y = first; y <= last; ++y) {
+        row(y);
+    }
+}
+
+// Calls row(QuadrantRun) for every quadrant row the clip box may see: all rows when the conic
+// is small enough to walk (the spans drop what is outside), else only the visible ones, computed
+// directly.
+template <class Conic, class Row>
+void for_each_run(const Conic& conic, const DeviceBox& clip, i64 cy, Row&& row) {
+    const i64 top = conic.top();
+    if (clip.empty() || cy + top < clip.y0 || cy - top > clip.y1) {
+        return;
+    }
+    if (conic.walkable()) {
+        conic.walk_runs(row);
+        return;
+    }
+    const auto rows = conic.rows();
+    for_each_visible_quadrant_row(top, clip, cy, [&](i64 y) { row(rows.run(y)); });
+}
+
+// Device rows cy + y and cy - y (once when y is 0).
+template <class Fn>
+void for_both_rows(i64 y, Fn&& fn) {
+    fn(y);
+    if (y != 0) {
+        fn(-y);
+    }
+}
+
+template <class Fill>
+void span64(Canvas& canvas, i64 y, i64 x0, i64 x1, const Fill& fill) {
+    const DeviceBox& clip = canvas.clip();
+    if (y < clip.y0 || y > clip.y1) {
+        return;
+    }
+    x0 = std::max<i64>(x0, clip.x0);
+    x1 = std::min<i64>(x1, clip.x1);
+    if (x0 > x1) {
+        return;
+    }
+    canvas.span(static_cast<int>(y), static_cast<int>(x0), static_cast<int>(x1), fill);
+}
+
+bool box_inside(const DeviceBox& clip, i64 x0, i64 y0, i64 x1, i64 y1) {
+    return x0 >= clip.x0 && x1 <= clip.x1 && y0 >= clip.y0 && y1 <= clip.y1;
+}
+
+bool box_misses(const DeviceBox& clip, i64 x0, i64 y0, i64 x1, i64 y1) {
+    return clip.empty() || x1 < clip.x0 || x0 > clip.x1 || y1 < clip.y0 || y0 > clip.y1;
+}
+
+// Whether the clip box misses the bounding box of the conic.
+template <class Conic>
+bool misses(const DeviceBox& clip, i64 cx, i64 cy, const Conic& conic) {
+    return box_misses(clip, cx - conic.radius_x(), cy - conic.radius_y(), cx + conic.radius_x(),
+                      cy + conic.radius_y());
+}
+
+// The outline pieces of a quadrant run in one device row: [-right, -left] and [left, right],
+// merged when the run touches the vertical axis.
+template <class Fn>
+void for_each_outline_piece(const QuadrantRun& run, Fn&& fn) {
+    if (run.left == 0) {
+        fn(-run.right, run.right);
+    } else {
+        fn(-run.right, -run.left);
+        fn(run.left, run.right);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Outlines and fills
+
+template <class Conic>
+void outline_rows(Canvas& canvas, i64 cx, i64 cy, const Conic& conic, Color color) {
+    for_each_run(conic, canvas.clip(), cy, [&](const QuadrantRun& run) {
+        for_both_rows(run.y, [&](i64 dy) {
+            for_each_outline_piece(
+                run, [&](i64 a, i64 b) { span64(canvas, cy + dy, cx + a, cx + b, color); });
+        });
+    });
+}
+
+template <class Conic>
+void fill_rows(Canvas& canvas, i64 cx, i64 cy, const Conic& conic, const Paint& fill,
+               std::optional<Color> outline) {
+    if (!outline) {
+        for_each_run(conic, canvas.clip(), cy, [&](const QuadrantRun& run) {
+            for_both_rows(run.y, [&](i64 dy) {
+                span64(canvas, cy + dy, cx - run.right, cx + run.right, fill);
+            });
+        });
+        return;
+    }
+    const Color color = *outline;
+    for_each_run(conic, canvas.clip(), cy, [&](const QuadrantRun& run) {
+        for_both_rows(run.y, [&](i64 dy) {
+            for_each_outline_piece(
+                run, [&](i64 a, i64 b) { span64(canvas, cy + dy, cx + a, cx + b, color); });
+            if (run.left > 0) {
+                span64(canvas, cy + dy, cx - run.left + 1, cx + run.left - 1, fill);
+            }
+        });
+    });
+}
+
+// The ring fill(outer) minus fill(inner) row by row (rows computed directly).
+template <class Rows, class Piece>
+void ring_rows(const DeviceBox& clip, i64 cy, i64 outer_top, const Rows& outer,
+               std::optional<std::pair<i64, Rows>> inner, Piece&& piece) {
+    for_each_visible_quadrant_row(outer_top, clip, cy, [&](i64 y) {
+        const i64 right = outer.run(y).right;
+        if (inner && y <= inner->first) {
+            const i64 hole = inner->second.run(y).right;
+            if (hole < right) {
+                piece(y, -right, -hole - 1);
+                piece(y, hole + 1, right);
+            }
+        } else {
+            piece(y, -right, right);
+        }
+    });
+}
+
+// The outer and inner radius of a thick outline of nominal radius r.
+std::pair<i64, i64> ring_radii(i64 radius, int width) {
+    const i64 w = std::clamp(width, 1, max_conic_radius);
+    const i64 outer = std::min<i64>(radius + w / 2, max_conic_radius);
+    return {outer, outer - w};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Angles along a row
+
+// first x in [a, b] with pred(x) for pred false … true; b + 1 if none.
+template <class Pred>
+i64 first_true(i64 a, i64 b, Pred&& pred) {
+    i64 lo = a;
+    i64 hi = b + 1;
+    while (lo < hi) {
+        const i64 mid = lo + (hi - lo) / 2;
+        if (pred(mid)) {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    return lo;
+}
+
+// Calls emit(a', b') for the sub-intervals of [a, b] (offsets in row dy) whose pixel-centre
+// angle lies in the range; the centre pixel belongs to every non-empty range. Along a row the
+// angle is monotonic (non-increasing for dy >= 0, non-decreasing below), so each of the range's
+// two plain intervals [start, end] and [-inf, end - 360] meets the row in one interval.
+template <class Angle, class Emit>
+void for_each_in_range(i64 dy, i64 a, i64 b, const ArcRange& range, const Angle& angle,
+                       Emit&& emit) {
+    if (a > b) {
+        return;
+    }
+    if (range.full) {
+        emit(a, b);
+        return;
+    }
+    if (dy == 0 && a <= 0 && b >= 0) {
+        for_each_in_range(dy, a, -1, range, angle, emit);
+        emit(0, 0);
+        for_each_in_range(dy, 1, b, range, angle, emit);
+        return;
+    }
+    if (b - a < 4) {
+        i64 run_start = a;
+        bool inside = false;
+        for (i64 x = a; x <= b; ++x) {
+            const bool in = range.contains(angle(x, dy));
+            if (in && !inside) {
+                run_start = x;
+            } else if (!in && inside) {
+                emit(run_start, x - 1);
+            }
+            inside = in;
+        }
+        if (inside) {
+            emit(run_start, b);
+        }
+        return;
+    }
+    const bool decreasing = dy >= 0;
+    auto interval = [&](double lo, double hi, bool bounded_below) {
+        i64 first = a;
+        i64 last = b;
+        if (decreasing) {
+            first = first_true(a, b, [&](i64 x) { return angle(x, dy) <= hi; });
+            if (bounded_below) {
+                last = first_true(a, b, [&](i64 x) { return !(angle(x, dy) >= lo); }) - 1;
+            }
+        } else {
+            if (bounded_below) {
+                first = first_true(a, b, [&](i64 x) { return angle(x, dy) >= lo; });
+            }
+            last = first_true(a, b, [&](i64 x) { return !(angle(x, dy) <= hi); }) - 1;
+        }
+        if (first <= last) {
+            emit(first, last);
+        }
+    };
+    interval(range.start, range.end, true);
+    interval(0.0, range.end - 360.0, false);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Arc end points
+
+// One quadrant of the outline as a path sorted by angle: quadrant q holds the first quadrant's
+// pixel (x, y) reflected to (sx x, sy y); q 0 and 2 go through rows upwards and each row from
+// right to left, q 1 and 3 the other way round. In q 3 the pixel at angle 0 counts as 360.
+template <class Rows, class Angle>
+struct QuadrantPath {
+    const Rows& rows;
+    const Angle& angle;
+    i64 top;
+    int q;
+
+    i64 row_y(i64 k) const { return q % 2 == 0 ? k : top - k; }
+    i64 pixel_x(const QuadrantRun& run, i64 j) const {
+        return q % 2 == 0 ? run.right - j : run.left + j;
+    }
+    std::pair<i64, i64> actual(i64 x, i64 y) const {
+        return {q == 1 || q == 2 ? -x : x, q >= 2 ? -y : y};
+    }
+    double theta(i64 x, i64 y) const {
+        const auto [ax, ay] = actual(x, y);
+        const double t = angle(ax, ay);
+        return q == 3 && t == 0.0 ? 360.0 : t;
+    }
+    // The first pixel along the path with angle >= t (the path's last pixel if none).
+    std::pair<i64, i64> first_at_or_after(double t) const {
+        i64 k = first_true(0, top, [&](i64 i) {
+            const QuadrantRun run = rows.run(row_y(i));
+            return theta(pixel_x(run, run.right - run.left), run.y) >= t;
+        });
+        k = std::min(k, top);
+        const QuadrantRun run = rows.run(row_y(k));
+        const i64 length = run.right - run.left + 1;
+        i64 j =
+            first_true(0, length - 1, [&](i64 i) { return theta(pixel_x(run, i), run.y) >= t; });
+        j = std::min(j, length - 1);
+        return actual(pixel_x(run, j), run.y);
+    }
+    // The last pixel along the path with angle <= t (the path's first pixel if none).
+    std::pair<i64, i64> last_at_or_before(double t) const {
+        i64 k = first_true(0, top,
+                           [&](i64 i) {
+                               const QuadrantRun run = rows.run(row_y(i));
+                               return !(theta(pixel_x(run, 0), run.y) <= t);
+                           }) -
+                1;
+        k = std::max<i64>(k, 0);
+        const QuadrantRun run = rows.run(row_y(k));
+        const i64 length = run.right - run.left + 1;
+        i64 j = first_true(0, length - 1,
+                           [&](i64 i) { return !(theta(pixel_x(run, i), run.y) <= t); }) -
+                1;
+        j = std::max<i64>(j, 0);
+        return actual(pixel_x(run, j), run.y);
+    }
+};
+
+int quadrant_of(double t) {
+    return t < 90.0 ? 0 : t < 180.0 ? 1 : t < 270.0 ? 2 : 3;
+}
+
+struct EndPoints {
+    std::pair<i64, i64> start;
+    std::pair<i64, i64> end;
+};
+
+// The end pixels (offsets) of an arc of a conic.
+template <class Conic>
+EndPoints arc_end_points(const Conic& conic, const ArcRange& range) {
+    const double end = range.end >= 360.0 ? range.end - 360.0 : range.end;
+    if (conic.degenerate()) {
+        // A line or a point: BGI's parametric point, rounded, lies on it.
+        auto point = [&](double degrees) {
+            const double t = degrees * (std::numbers::pi / 180.0);
+            return std::pair<i64, i64>{
+                static_cast<i64>(std::round(static_cast<double>(conic.radius_x()) * std::cos(t))),
+                static_cast<i64>(std::round(static_cast<double>(conic.radius_y()) * std::sin(t)))};
+        };
+        return {point(range.start), point(end)};
+    }
+    const auto rows = conic.rows();
+    auto angle = [&](i64 x, i64 y) {
+        return conic.angle(x, y);
+    };
+    using Path = QuadrantPath<decltype(rows), decltype(angle)>;
+    const Path start_path{rows, angle, conic.top(), quadrant_of(range.start)};
+    const Path end_path{rows, angle, conic.top(), quadrant_of(end)};
+    return {start_path.first_at_or_after(range.start), end_path.last_at_or_before(end)};
+}
+
+ArcCoords to_arc_coords(int cx, int cy, const EndPoints& points) {
+    return {cx,
+            cy,
+            saturate(cx + points.start.first),
+            saturate(cy + points.start.second),
+            saturate(cx + points.end.first),
+            saturate(cy + points.end.second)};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Arcs, thick outlines, wedges
+
+template <class Conic>
+void arc_rows(Canvas& canvas, i64 cx, i64 cy, const Conic& conic, const ArcRange& range,
+              Color color) {
+    const DeviceBox& clip = canvas.clip();
+    auto angle = [&](i64 x, i64 y) {
+        return conic.angle(x, y);
+    };
+    for_each_run(conic, clip, cy, [&](const QuadrantRun& run) {
+        for_both_rows(run.y, [&](i64 dy) {
+            if (cy + dy < clip.y0 || cy + dy > clip.y1) {
+                return;
+            }
+            for_each_outline_piece(run, [&](i64 a, i64 b) {
+                for_each_in_range(dy, std::max(a, clip.x0 - cx), std::min(b, clip.x1 - cx), range,
+                                  angle, [&](i64 first, i64 last) {
+                                      span64(canvas, cy + dy, cx + first, cx + last, color);
+                                  });
+            });
+        });
+    });
+}
+
+// Pieces of the ring of a thick outline, through piece(dy, a, b) for each device row offset.
+template <class Conic, class Piece>
+void thick_ring(const DeviceBox& clip, i64 cy, const Conic& outer, std::optional<Conic> inner,
+                Piece&& piece) {
+    const auto outer_rows = outer.rows();
+    using Rows = decltype(outer.rows());
+    std::optional<std::pair<i64, Rows>> hole;
+    if (inner) {
+        hole.emplace(inner->top(), inner->rows());
+    }
+    ring_rows(clip, cy, outer.top(), outer_rows, hole,
+              [&](i64 y, i64 a, i64 b) { for_both_rows(y, [&](i64 dy) { piece(dy, a, b); }); });
+}
+
+// Small fixed list of intervals of one row.
+struct Intervals {
+    std::array<std::pair<i64, i64>, 16> items{};
+    int count = 0;
+
+    void add(i64 a, i64 b) {
+        if (a <= b) {
+            assert(count < static_cast<int>(items.size()));
+            items[static_cast<std::size_t>(count++)] = {a, b};
+        }
+    }
+    // Sorts and merges overlapping or touching intervals.
+    void normalise() {
+        std::sort(items.begin(), items.begin() + count);
+        int out = 0;
+        for (int i = 0; i < count; ++i) {
+            const auto item = items[static_cast<std::size_t>(i)];
+            if (out > 0 && item.first <= items[static_cast<std::size_t>(out - 1)].second + 1) {
+                auto& last = items[static_cast<std::size_t>(out - 1)];
+                last.second = std::max(last.second, item.second);
+            } else {
+                items[static_cast<std::size_t>(out++)] = item;
+            }
+        }
+        count = out;
+    }
+    template <class Fn>
+    void for_each(Fn&& fn) const {
+        for (int i = 0; i < count; ++i) {
+            fn(items[static_cast<std::size_t>(i)].first, items[static_cast<std::size_t>(i)].second);
+        }
+    }
+};
+
+template <class Conic>
+ArcCoords wedge(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRange& range,
+                const Paint& fill, std::optional<Color> outline) {
+    const EndPoints ends = arc_end_points(conic, range);
+    const ArcCoords coords = to_arc_coords(cx, cy, ends);
+    const DeviceBox& clip = canvas.clip();
+    if (range.empty() || misses(clip, cx, cy, conic)) {
+        return coords;
+    }
+    const RadiusLine first_line{ends.start.first, ends.start.second};
+    const RadiusLine last_line{ends.end.first, ends.end.second};
+    auto angle = [&](i64 x, i64 y) {
+        return conic.angle(x, y);
+    };
+    const i64 visible_left = i64{clip.x0} - cx;
+    const i64 visible_right = i64{clip.x1} - cx;
+    for_each_run(conic, clip, cy, [&](const QuadrantRun& run) {
+        for_both_rows(run.y, [&](i64 dy) {
+            const i64 y = cy + dy;
+            if (y < clip.y0 || y > clip.y1) {
+                return;
+            }
+            Intervals filled;
+            for_each_in_range(dy, std::max(-run.right, visible_left),
+                              std::min(run.right, visible_right), range, angle,
+                              [&](i64 a, i64 b) { filled.add(a, b); });
+            if (!outline) {
+                filled.for_each([&](i64 a, i64 b) { span64(canvas, y, cx + a, cx + b, fill); });
+                return;
+            }
+            Intervals edge;
+            for_each_outline_piece(run, [&](i64 a, i64 b) {
+                for_each_in_range(dy, std::max(a, visible_left), std::min(b, visible_right), range,
+                                  angle, [&](i64 first, i64 last) { edge.add(first, last); });
+            });
+            for (const RadiusLine& line : {first_line, last_line}) {
+                const QuadrantRun piece = line.row(dy);
+                edge.add(std::max(piece.left, visible_left), std::min(piece.right, visible_right));
+            }
+            edge.normalise();
+            edge.for_each([&](i64 a, i64 b) { span64(canvas, y, cx + a, cx + b, *outline); });
+            filled.normalise();
+            filled.for_each([&](i64 a, i64 b) {
+                // a … b minus the edge intervals.
+                i64 from = a;
+                edge.for_each([&](i64 e0, i64 e1) {
+                    if (e1 < from || e0 > b) {
+                        return;
+                    }
+                    if (e0 > from) {
+                        span64(canvas, y, cx + from, cx + e0 - 1, fill);
+                    }
+                    from = std::max(from, e1 + 1);
+                });
+                if (from <= b) {
+                    span64(canvas, y, cx + from, cx + b, fill);
+                }
+            });
+        });
+    });
+    return coords;
+}
+
+template <class Conic>
+ArcCoords arc(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRange& range,
+              Color color, int width, const Conic& outer, std::optional<Conic> inner) {
+    const ArcCoords coords = to_arc_coords(cx, cy, arc_end_points(conic, range));
+    const DeviceBox& clip = canvas.clip();
+    if (range.empty() || misses(clip, cx, cy, outer)) {
+        return coords;
+    }
+    if (width <= 1) {
+        arc_rows(canvas, cx, cy, conic, range, color);
+        return coords;
+    }
+    auto angle = [&](i64 x, i64 y) {
+        return conic.angle(x, y);
+    };
+    thick_ring(clip, cy, outer, inner, [&](i64 dy, i64 a, i64 b) {
+        if (cy + dy < clip.y0 || cy + dy > clip.y1) {
+            return;
+        }
+        for_each_in_range(
+            dy, std::max<i64>(a, i64{clip.x0} - cx), std::min<i64>(b, i64{clip.x1} - cx), range,
+            angle,
+            [&](i64 first, i64 last) { span64(canvas, cy + dy, cx + first, cx + last, color); });
+    });
+    return coords;
+}
+
+template <class Conic>
+void thick_outline(Canvas& canvas, i64 cx, i64 cy, const Conic& outer, std::optional<Conic> inner,
+                   Color color) {
+    const DeviceBox& clip = canvas.clip();
+    if (misses(clip, cx, cy, outer)) {
+        return;
+    }
+    thick_ring(clip, cy, outer, inner,
+               [&](i64 dy, i64 a, i64 b) { span64(canvas, cy + dy, cx + a, cx + b, color); });
+}
+
+std::optional<CircleConic> circle_hole(i64 inner) {
+    return inner >= 0 ? std::optional<CircleConic>(CircleConic{inner}) : std::nullopt;
+}
+
+std::optional<EllipseConic> ellipse_hole(i64 rx, i64 ry) {
+    // A degenerate hole would cut a slit through the ring.
+    return rx >= 1 && ry >= 1 ? std::optional<EllipseConic>(EllipseConic{rx, ry}) : std::nullopt;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Entry points
+
+ArcCoords circle_arc_coords(int cx, int cy, int radius, const ArcRange& range) {
+    if (radius < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    return to_arc_coords(cx, cy, arc_end_points(CircleConic{clamp_radius(radius)}, range));
+}
+
+ArcCoords ellipse_arc_coords(int cx, int cy, int rx, int ry, const ArcRange& range) {
+    if (rx < 0 || ry < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    return to_arc_coords(cx, cy,
+                         arc_end_points(EllipseConic{clamp_radius(rx), clamp_radius(ry)}, range));
+}
+
+void stroke_circle(Canvas& canvas, int cx, int cy, int radius, Color color, int width) {
+    if (radius < 0) {
+        return;
+    }
+    const i64 r = clamp_radius(radius);
+    if (width > 1) {
+        const auto [outer, inner] = ring_radii(r, width);
+        thick_outline(canvas, cx, cy, CircleConic{outer}, circle_hole(inner), color);
+        return;
+    }
+    const DeviceBox& clip = canvas.clip();
+    if (box_misses(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+        return;
+    }
+    if (r > walk_radius_limit) {
+        outline_rows(canvas, cx, cy, CircleConic{r}, color);
+    } else if (box_inside(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+        for_each_circle_pixel(cx, cy, static_cast<int>(r),
+                              [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+    } else {
+        for_each_circle_pixel(cx, cy, static_cast<int>(r),
+                              [&](int x, int y) { canvas.plot(x, y, color); });
+    }
+}
+
+void fill_circle(Canvas& canvas, int cx, int cy, int radius, const Paint& fill,
+                 std::optional<Color> outline) {
+    if (radius < 0) {
+        return;
+    }
+    const i64 r = clamp_radius(radius);
+    if (box_misses(canvas.clip(), i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+        return;
+    }
+    fill_rows(canvas, cx, cy, CircleConic{r}, fill, outline);
+}
+
+void stroke_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, Color color, int width) {
+    if (rx < 0 || ry < 0) {
+        return;
+    }
+    const i64 a = clamp_radius(rx);
+    const i64 b = clamp_radius(ry);
+    if (width > 1) {
+        const auto [outer_x, inner_x] = ring_radii(a, width);
+        const auto [outer_y, inner_y] = ring_radii(b, width);
+        thick_outline(canvas, cx, cy, EllipseConic{outer_x, outer_y},
+                      ellipse_hole(inner_x, inner_y), color);
+        return;
+    }
+    const DeviceBox& clip = canvas.clip();
+    if (box_misses(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+        return;
+    }
+    const EllipseConic conic{a, b};
+    if (!conic.walkable()) {
+        outline_rows(canvas, cx, cy, conic, color);
+    } else if (box_inside(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+        for_each_ellipse_pixel(cx, cy, static_cast<int>(a), static_cast<int>(b),
+                               [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+    } else {
+        for_each_ellipse_pixel(cx, cy, static_cast<int>(a), static_cast<int>(b),
+                               [&](int x, int y) { canvas.plot(x, y, color); });
+    }
+}
+
+void fill_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, const Paint& fill,
+                  std::optional<Color> outline) {
+    if (rx < 0 || ry < 0) {
+        return;
+    }
+    const i64 a = clamp_radius(rx);
+    const i64 b = clamp_radius(ry);
+    if (box_misses(canvas.clip(), i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+        return;
+    }
+    fill_rows(canvas, cx, cy, EllipseConic{a, b}, fill, outline);
+}
+
+ArcCoords stroke_arc(Canvas& canvas, int cx, int cy, int radius, double start_degrees,
+                     double end_degrees, Color color, int width) {
+    if (radius < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    const i64 r = clamp_radius(radius);
+    const auto [outer, inner] = ring_radii(r, width);
+    return arc(canvas, cx, cy, CircleConic{r}, ArcRange::from_degrees(start_degrees, end_degrees),
+               color, width, CircleConic{outer}, circle_hole(inner));
+}
+
+ArcCoords stroke_elliptical_arc(Canvas& canvas, int cx, int cy, int rx, int ry,
+                                double start_degrees, double end_degrees, Color color, int width) {
+    if (rx < 0 || ry < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    const i64 a = clamp_radius(rx);
+    const i64 b = clamp_radius(ry);
+    const auto [outer_x, inner_x] = ring_radii(a, width);
+    const auto [outer_y, inner_y] = ring_radii(b, width);
+    return arc(canvas, cx, cy, EllipseConic{a, b},
+               ArcRange::from_degrees(start_degrees, end_degrees), color, width,
+               EllipseConic{outer_x, outer_y}, ellipse_hole(inner_x, inner_y));
+}
+
+ArcCoords fill_pie_slice(Canvas& canvas, int cx, int cy, int radius, double start_degrees,
+                         double end_degrees, const Paint& fill, std::optional<Color> outline) {
+    if (radius < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    return wedge(canvas, cx, cy, CircleConic{clamp_radius(radius)},
+                 ArcRange::from_degrees(start_degrees, end_degrees), fill, outline);
+}
+
+ArcCoords fill_sector(Canvas& canvas, int cx, int cy, int rx, int ry, double start_degrees,
+                      double end_degrees, const Paint& fill, std::optional<Color> outline) {
+    if (rx < 0 || ry < 0) {
+        return {cx, cy, cx, cy, cx, cy};
+    }
+    return wedge(canvas, cx, cy, EllipseConic{clamp_radius(rx), clamp_radius(ry)},
+                 ArcRange::from_degrees(start_degrees, end_degrees), fill, outline);
+}
+
+} // namespace df::raster
