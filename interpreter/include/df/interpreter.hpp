@@ -33,6 +33,12 @@ struct PickResult {
 // attribute state. Never throws; never writes outside target.
 void render(const DisplayFile& file, const View& view, Framebuffer& target);
 
+// The same into memory the caller owns (a window's texture, a guarded test buffer): the
+// target is filled with the background and the view's frame is its top-left
+// min(view.width, target.width) x min(view.height, target.height) pixels. Nothing outside
+// target is ever written.
+void render(const DisplayFile& file, const View& view, PixelView target);
+
 // Renders into frame.back() and swaps, so that frame.front() shows the new picture.
 void render_frame(const DisplayFile& file, const View& view, Frame& frame);
 

@@ -1,0 +1,57 @@
+// Window-to-viewport set-up, clip boxes, drawing order.
+#include "pipeline/device_space.hpp"
+
+#include <df/viewing.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace df::pipeline {
+
+int pixel_of(double v) {
+    constexpr double limit = 1073741824.0; // 2^30: far outside any frame, far inside int
+    if (!(v > -limit)) {
+        return -1073741824;
+    }
+    if (!(v < limit)) {
+        return 1073741824;
+    }
+    return static_cast<int>(std::floor(v));
+}
+
+std::optional<DeviceSpace> device_space(const View& view) {
+    const auto map = window_to_viewport(view.window_or_frame(), view.viewport_or_frame());
+    if (!map) {
+        return std::nullopt;
+    }
+    const double width = std::max(0, view.width);
+    const double height = std::max(0, view.height);
+    clip::ClipRect rect{0.0, 0.0, width, height};
+    if (view.clipping == Clipping::On) {
+        // Clipping against the window is clipping against its image, the viewport (the map is
+        // an axis-aligned scale and translation).
+        const clip::ClipRect viewport = clip::ClipRect::normalised(view.viewport_or_frame());
+        rect = {std::max(rect.xmin, viewport.xmin), std::max(rect.ymin, viewport.ymin),
+                std::min(rect.xmax, viewport.xmax), std::min(rect.ymax, viewport.ymax)};
+    }
+    // The pixels whose centres lie in [xmin, xmax) x [ymin, ymax).
+    const raster::DeviceBox pixels{
+        pixel_of(std::ceil(rect.xmin - 0.5)), pixel_of(std::ceil(rect.ymin - 0.5)),
+        pixel_of(std::ceil(rect.xmax - 0.5)) - 1, pixel_of(std::ceil(rect.ymax - 0.5)) - 1};
+    return DeviceSpace{*map, pixels, rect};
+}
+
+std::vector<const Segment*> drawing_order(const DisplayFile& file) {
+    std::vector<const Segment*> order;
+    for (const Segment& row : file.segments()) {
+        if (row.attributes.visibility == Visibility::Visible && row.size > 0) {
+            order.push_back(&row);
+        }
+    }
+    std::stable_sort(order.begin(), order.end(), [](const Segment* a, const Segment* b) {
+        return a->attributes.priority < b->attributes.priority;
+    });
+    return order;
+}
+
+} // namespace df::pipeline

@@ -1,0 +1,32 @@
+// The device-space set-up shared by rendering, bounds and picking: the window-to-viewport map,
+// the clip box in pixels and in device coordinates, and the segments in drawing order.
+#pragma once
+
+#include "clip/rect.hpp"
+#include "raster/canvas.hpp"
+
+#include <df/display_file.hpp>
+#include <df/transform.hpp>
+#include <df/view.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace df::pipeline {
+
+struct DeviceSpace {
+    Transform2D window_to_device;  // VT = T · S · T1
+    raster::DeviceBox clip_pixels; // pixels that may be written
+    clip::ClipRect clip_rect;      // the same region in device coordinates, for polygon clipping
+};
+
+// None when the window is degenerate (nothing can be drawn).
+std::optional<DeviceSpace> device_space(const View& view);
+
+// The visible segments in drawing order: priority, then store (= creation) order.
+std::vector<const Segment*> drawing_order(const DisplayFile& file);
+
+// floor(v) as an int, saturated far outside any frame (so NaN and 1e300 are safe).
+int pixel_of(double v);
+
+} // namespace df::pipeline
