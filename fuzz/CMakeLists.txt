@@ -9,8 +9,13 @@ target_include_directories(fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harne
 target_link_libraries(fuzz_harness PUBLIC df::interpreter)
 df_set_warnings(fuzz_harness)
 
+# Reads render fuzz inputs: what they decode to, and how long they take.
+add_executable(describe_render targets/describe_render.cpp)
+target_link_libraries(describe_render PRIVATE df::fuzz_harness)
+df_set_warnings(describe_render)
+
 if(DF_BUILD_FUZZERS)
-  foreach(target png)
+  foreach(target png render)
     add_executable(fuzz_${target} targets/fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE df::fuzz_harness)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -33,3 +33,28 @@ add_test(NAME "packaging: find_package(displayfile) works for a user's own proje
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.cmake)
+
+# valgrind memcheck, once per CI run, over a small subset (the dev preset turns it on; ASan
+# and valgrind cannot share a process). libpng's longjmp error path and the display file's
+# copy-heavy operations are where a leak or an uninitialised read would hide.
+option(DF_VALGRIND "Run a subset of the tests under valgrind memcheck (ctest label valgrind)" OFF)
+if(DF_VALGRIND)
+  if(DF_SANITIZE OR DF_BUILD_FUZZERS)
+    message(FATAL_ERROR "DF_VALGRIND cannot be combined with DF_SANITIZE or DF_BUILD_FUZZERS")
+  endif()
+  find_program(DF_VALGRIND_PROGRAM valgrind)
+  if(NOT DF_VALGRIND_PROGRAM)
+    message(WARNING "valgrind not found (apt-get install valgrind): the valgrind tests are left out")
+  else()
+    function(add_valgrind_test name target)
+      add_test(NAME "valgrind: ${name}"
+        COMMAND ${DF_VALGRIND_PROGRAM} --error-exitcode=1 --leak-check=full --num-callers=30
+                $<TARGET_FILE:${target}> ${ARGN})
+      set_tests_properties("valgrind: ${name}" PROPERTIES LABELS valgrind TIMEOUT 900)
+    endfunction()
+    add_valgrind_test("displayfile_tests but the long random walk" displayfile_tests
+                      "~Random operation sequences*")
+    add_valgrind_test("interpreter_tests [png]" interpreter_tests "[png]")
+    add_valgrind_test("reliability_tests [hostile] and [png]" reliability_tests "[hostile],[png]")
+  endif()
+endif()

@@ -5,8 +5,14 @@
 // which aborts, for anything else.
 #pragma once
 
+#include <df/display_file.hpp>
+#include <df/framebuffer.hpp>
+#include <df/view.hpp>
+
+#include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace df::fuzz {
@@ -17,5 +23,34 @@ namespace df::fuzz {
 // df::decode_png on the bytes. A decoded image must have a size within png_max_dimension, and
 // encoding then decoding it again must give the same pixels. Only PngError may be thrown.
 void fuzz_png(std::span<const std::uint8_t> data);
+
+// What the render target decodes its bytes into: a display file built by a sequence of API
+// calls (valid and invalid), a view, and the size of the pixel target to draw into.
+struct RenderCase {
+    DisplayFile file;
+    View view;
+    int target_width = 0;
+    int target_height = 0;
+    std::size_t calls = 0;   // API calls made
+    std::size_t refused = 0; // of which threw df::Error
+};
+
+// Decodes the bytes (see render_input.cpp for the layout). Every call that throws df::Error
+// must leave the display file as it was (checked).
+RenderCase decode_render_case(std::span<const std::uint8_t> data);
+
+// The case as text: target size, view, segment table and listing (to read what an input does).
+std::string describe(const RenderCase& render_case);
+
+// Renders into a width x height PixelView inside a larger buffer of guard pixels filled with a
+// pattern made from `garbage`, with a stride wider than the width; fails if render changed any
+// guard pixel. Returns the target's pixels.
+Framebuffer render_guarded(const DisplayFile& file, const View& view, int width, int height,
+                           std::uint32_t garbage);
+
+// decode_render_case, then: render into two guarded targets holding different garbage (the
+// pictures must be equal and no guard touched), into a Framebuffer (equal to the PixelView
+// picture when the sizes agree), and pick and segment_bounds queries; none may crash or hang.
+void fuzz_render(std::span<const std::uint8_t> data);
 
 } // namespace df::fuzz

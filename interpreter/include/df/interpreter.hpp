@@ -28,9 +28,10 @@ struct PickResult {
     friend bool operator==(const PickResult&, const PickResult&) = default;
 };
 
-// Clears target to view.background (resizing it to view.width x view.height if needed) and
-// draws every visible segment in priority order (ties in creation order), each from the default
-// attribute state. Never throws; never writes outside target.
+// Clears target to view.background (resizing it to view.width x view.height if needed, each
+// clamped to [0, max_frame_dimension]) and draws every visible segment in priority order (ties
+// in creation order), each from the default attribute state. Never throws (but for bad_alloc
+// when the frame cannot be allocated); never writes outside target.
 void render(const DisplayFile& file, const View& view, Framebuffer& target);
 
 // The same into memory the caller owns (a window's texture, a guarded test buffer): the

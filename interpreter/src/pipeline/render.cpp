@@ -174,8 +174,8 @@ void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
 } // namespace pipeline
 
 void render(const DisplayFile& file, const View& view, Framebuffer& target) {
-    const int width = std::max(0, view.width);
-    const int height = std::max(0, view.height);
+    const int width = std::clamp(view.width, 0, max_frame_dimension);
+    const int height = std::clamp(view.height, 0, max_frame_dimension);
     if (target.width() != width || target.height() != height) {
         target.resize(width, height, view.background);
     }
