@@ -14,7 +14,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build=build/fuzz
-timeout_seconds=${DF_FUZZ_TIMEOUT:-30}  # one input taking longer than this is a hang
+timeout_seconds=${DF_FUZZ_TIMEOUT:-60}  # one input taking longer than this is a hang (wall
+                                        # time, at nice 19 on a shared machine)
 rss_limit_mb=${DF_FUZZ_RSS_MB:-2048}   # more memory than this in all is a failure,
 malloc_limit_mb=${DF_FUZZ_MALLOC_MB:-512} # and so is one allocation of more than this
 

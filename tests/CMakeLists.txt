@@ -55,6 +55,7 @@ if(DF_VALGRIND)
     add_valgrind_test("displayfile_tests but the long random walk" displayfile_tests
                       "~Random operation sequences*")
     add_valgrind_test("interpreter_tests [png]" interpreter_tests "[png]")
-    add_valgrind_test("reliability_tests [hostile] and [png]" reliability_tests "[hostile],[png]")
+    add_valgrind_test("reliability_tests [hostile] and [png]" reliability_tests
+                      "[hostile]~[render]~[large],[png]~[large],Hostile input: huge line widths*")
   endif()
 endif()

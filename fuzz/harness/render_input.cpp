@@ -11,6 +11,7 @@
 #include <df/names.hpp>
 #include <df/print.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <string>
 #include <vector>
@@ -61,10 +62,11 @@ private:
         return odd_names[b % odd_names.size()];
     }
 
-    // Up to 11 points mostly, up to 2200 now and then.
-    std::vector<Point> points() {
+    // Up to 11 points mostly, up to 2240 now and then, never more than `most`.
+    std::vector<Point> points(std::size_t most = 4096) {
         const std::uint8_t b = in_.byte();
-        const std::size_t count = b < 200 ? b % 12 : static_cast<std::size_t>(b - 199) * 40;
+        const std::size_t count =
+            std::min(most, b < 200 ? b % 12 : static_cast<std::size_t>(b - 199) * 40);
         std::vector<Point> out(count);
         for (Point& p : out) {
             p = in_.empty() && !out.empty() ? out.front() : point();
@@ -281,7 +283,10 @@ private:
             return f.sector(c, rx, ry, start, in_.number());
         }
         case 34:
-            return f.bezier(points());
+            // A Bézier of degree n costs n² per subdivision: one of degree 2000 takes 50 ms at
+            // -O2 (within the flattener's work bound) but 10-40 s here under ASan and coverage,
+            // which would stall the fuzzer. hostile_test.cpp draws such a curve instead.
+            return f.bezier(points(64));
         case 35: {
             const std::uint32_t order = in_.byte() % 9;
             return f.bspline(order, points());

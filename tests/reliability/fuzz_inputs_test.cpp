@@ -89,7 +89,7 @@ TEST_CASE("A 74-byte PNG that claims 16384x16384 pixels is refused before they a
 
 TEST_CASE("The most compressible image, all zero bytes, still reads: the size bound is never "
           "too strict",
-          "[reliability][png]") {
+          "[reliability][png][large]") {
     const df::Framebuffer zero(2048, 2048, df::Color{0x00000000u});
     const std::vector<std::uint8_t> bytes = df::encode_png(zero);
     CAPTURE(bytes.size());

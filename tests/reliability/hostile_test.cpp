@@ -2,17 +2,23 @@
 // numbers out of range, huge and tiny coordinates, degenerate geometry, huge sizes and counts,
 // text that is not UTF-8 or holds NUL bytes. Each is either refused with its error code and
 // the display file unchanged, or accepted (and then drawn without harm, see the render rows).
+#include "harness.hpp"
+
 #include <df/display_file.hpp>
+#include <df/interpreter.hpp>
 #include <df/print.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +58,38 @@ df::DisplayFile starting_file(df::Limits limits = {}) {
     return file;
 }
 
+// Views that stress the viewing pipeline: the frame in pixels, a huge and a tiny window, a
+// flipped one, a degenerate one, a viewport partly outside the frame, clipping off.
+std::vector<df::View> hostile_views() {
+    std::vector<df::View> views;
+    df::View v;
+    v.width = 32;
+    v.height = 24;
+    views.push_back(v);
+    v.window = df::Box{-1e300, -1e300, 1e300, 1e300};
+    views.push_back(v);
+    v.window = df::Box{0, 0, 1e-300, 1e-300};
+    views.push_back(v);
+    v.window = df::Box{0, 100, 100, 0};
+    views.push_back(v);
+    v.window = df::Box{5, 5, 5, 9};
+    views.push_back(v);
+    v.window = df::Box{0, 0, 100, 100};
+    v.viewport = df::Box{-1e9, 10, 1e9, 1e18};
+    views.push_back(v);
+    v.clipping = df::Clipping::Off;
+    views.push_back(v);
+    return views;
+}
+
+// Draws the file in every hostile view into a guarded 32x24 target (render_guarded aborts if
+// a pixel outside the target is written).
+void draw_in_every_view(const df::DisplayFile& file) {
+    for (const df::View& view : hostile_views()) {
+        (void)df::fuzz::render_guarded(file, view, 32, 24, 7);
+    }
+}
+
 void check_row(const Row& row, df::Limits limits = {}) {
     CAPTURE(row.input);
     df::DisplayFile file = starting_file(limits);
@@ -75,6 +113,7 @@ void check_row(const Row& row, df::Limits limits = {}) {
         CHECK(file.current_attributes() == attributes);
     } else {
         CHECK_FALSE(got.has_value());
+        draw_in_every_view(file);
     }
 }
 
@@ -418,7 +457,7 @@ TEST_CASE("Hostile input: huge, tiny and degenerate geometry is accepted unless 
 
 TEST_CASE("Hostile input: a 100000-vertex polygon is accepted; one vertex over the limit is "
           "refused",
-          "[reliability][hostile]") {
+          "[reliability][hostile][large]") {
     std::vector<df::Point> points(100000);
     for (std::size_t i = 0; i < points.size(); ++i) {
         const double a = static_cast<double>(i) * 0.001;
@@ -509,4 +548,80 @@ TEST_CASE("Hostile input: text and instruction counts over their limits are refu
               ErrorCode::LimitExceeded}}) {
         check_row(row, limits);
     }
+}
+
+TEST_CASE("Hostile input: huge line widths and text sizes draw only inside the target",
+          "[reliability][hostile][render]") {
+    df::DisplayFile file;
+    file.set_line_width(4096);
+    file.move({-1e9, 12});
+    file.line({1e9, 12});
+    file.polygon(points_of({{-1e6, -1e6}, {1e6, 3}, {16, 1e6}}));
+    file.circle({16, 12}, 5000);
+    file.set_text_size(1024);
+    file.text({-3000, 5000}, "W\xff\x00W");
+    file.set_text_direction(df::TextDirection::Vertical);
+    file.text({10, 20}, std::string(256, 'M'));
+    file.set_marker(df::MarkerType::Circle);
+    file.mark({31, 23});
+    draw_in_every_view(file);
+}
+
+TEST_CASE("Hostile input: a 100000-vertex polygon and polyline render",
+          "[reliability][hostile][render]") {
+    std::vector<df::Point> points(100000);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double a = static_cast<double>(i) * 0.001;
+        points[i] = {16 + 40 * std::cos(a), 12 + 30 * std::sin(7 * a)};
+    }
+    df::DisplayFile file;
+    file.polygon(points);
+    file.set_fill(df::FillStyle::Hollow, df::colors::red);
+    file.set_line_width(3);
+    file.polyline(points);
+    file.bezier(std::span<const df::Point>(points).first(2000));
+    draw_in_every_view(file);
+}
+
+TEST_CASE("Hostile input: frame sizes 0, negative and huge give frames within the limit",
+          "[reliability][hostile][render]") {
+    df::DisplayFile file;
+    file.bar({-10, -10}, {1e6, 1e6});
+    for (const auto& [width, height, expected_width, expected_height] :
+         std::vector<std::array<int, 4>>{{0, 0, 0, 0},
+                                         {0, 600, 0, 600},
+                                         {-5, 7, 0, 7},
+                                         {INT_MIN, INT_MIN, 0, 0},
+                                         {100000, 1, df::max_frame_dimension, 1},
+                                         {1, INT_MAX, 1, df::max_frame_dimension}}) {
+        CAPTURE(width, height);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        df::Framebuffer frame(2, 2);
+        df::render(file, view, frame);
+        CHECK(frame.width() == expected_width);
+        CHECK(frame.height() == expected_height);
+        // Into a small target of the caller's the view is cut to the target.
+        (void)df::fuzz::render_guarded(file, view, 5, 3, 11);
+    }
+}
+
+TEST_CASE("Hostile input: a Bézier of degree 2159 renders, its flattening work bounded",
+          "[reliability][hostile][render][large]") {
+    // Found by fuzz/run.sh render as a 23-byte input that took 11 s under ASan and coverage
+    // (50 ms at -O2): subdividing a degree-n piece costs n² interpolations, and the flattener
+    // stops at max_flatten_work (2^26) of them. Not a bug, but the slowest input known; the
+    // fuzzer's Béziers now have at most 64 control points so that it does not stall on them.
+    std::vector<df::Point> control(2160, df::Point{-27, 360});
+    control[0] = {-27, 360};
+    control[1] = {-0.0, 0};
+    control[2] = {0, -9.875};
+    control[3] = {26.625, 0};
+    df::DisplayFile file;
+    file.bezier(control);
+    df::View view;
+    view.width = 2;
+    view.height = 8;
+    (void)df::fuzz::render_guarded(file, view, 2, 8, 3);
 }
