@@ -5,8 +5,9 @@
 // (the nine codes 1001 1000 1010 / 0001 0000 0010 / 0101 0100 0110).
 #pragma once
 
+#include "clip/rect.hpp"
+
 #include <df/geometry.hpp>
-#include <df/view.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -14,22 +15,9 @@
 
 namespace df::clip {
 
-// A closed clip rectangle (points on its edges are inside) with xmin <= xmax, ymin <= ymax;
-// a rectangle with xmin > xmax or ymin > ymax is empty and rejects everything.
-struct Rect {
-    double xmin = 0.0;
-    double ymin = 0.0;
-    double xmax = 0.0;
-    double ymax = 0.0;
-
-    friend bool operator==(const Rect&, const Rect&) = default;
-};
-
-// The area of a Box whatever the order of its corners (a flipped window clips the same area).
-constexpr Rect normalized(const Box& box) {
-    return {std::min(box.xmin, box.xmax), std::min(box.ymin, box.ymax),
-            std::max(box.xmin, box.xmax), std::max(box.ymin, box.ymax)};
-}
+// The clip rectangle is closed (points on its edges are inside); one with xmin > xmax or
+// ymin > ymax is empty and rejects everything. ClipRect::normalised(box) orders a Box's corners.
+using Rect = ClipRect;
 
 // A region code: an OR of the bits below; 0000 is inside.
 using RegionCode = std::uint8_t;
