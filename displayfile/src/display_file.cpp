@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <utility>
 
@@ -39,7 +40,29 @@ void check_radius(double r) {
     }
 }
 
+// Revisions are unique in the process (not per display file), so that an equal revision means
+// an equal state even across deleted and re-created segments or copies of a display file: a
+// renderer's cache keyed by revision can never be fooled.
+// Each thread takes blocks of numbers from one atomic counter, so an append costs no atomic
+// operation.
+std::uint64_t next_revision() {
+    constexpr std::uint64_t block = std::uint64_t{1} << 20;
+    static std::atomic<std::uint64_t> counter{0};
+    thread_local std::uint64_t next = 0;
+    thread_local std::uint64_t end = 0;
+    if (next == end) {
+        next = counter.fetch_add(block, std::memory_order_relaxed);
+        end = next + block;
+    }
+    return ++next;
+}
+
 } // namespace
+
+void DisplayFile::touch(Segment& row) {
+    row.revision = next_revision();
+    revision_ = row.revision;
+}
 
 DisplayFile::DisplayFile() : DisplayFile(Limits{}) {}
 
@@ -72,7 +95,7 @@ void DisplayFile::create_segment(SegmentName name) {
     rows_.push_back(row); // cannot throw: reserved
     open_ = name;
     current_ = AttributeState{};
-    ++revision_;
+    touch(rows_.back());
 }
 
 void DisplayFile::close_segment() {
@@ -92,7 +115,7 @@ void DisplayFile::close_segment() {
     reindex_from(zero);
     open_.reset();
     current_ = AttributeState{};
-    ++revision_;
+    touch(fresh);
 }
 
 void DisplayFile::delete_segment(SegmentName name) {
@@ -111,7 +134,7 @@ void DisplayFile::delete_segment(SegmentName name) {
     rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(position));
     index_.erase(found);
     reindex_from(position);
-    ++revision_;
+    revision_ = next_revision();
 }
 
 void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
@@ -134,8 +157,7 @@ void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
     index_.erase(old_name);
     Segment& row = rows_[position];
     row.name = new_name;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 void DisplayFile::new_frame() {
@@ -144,7 +166,7 @@ void DisplayFile::new_frame() {
     if (!open_) {
         current_ = AttributeState{};
     }
-    ++revision_;
+    revision_ = next_revision();
 }
 
 // Removes a row's instructions and pool values and shifts the rows that follow down.
@@ -169,7 +191,7 @@ void DisplayFile::remove_contents(std::size_t position) {
     row.size = 0;
     row.values_size = 0;
     row.text_size = 0;
-    ++row.revision;
+    touch(row);
 }
 
 void DisplayFile::reindex_from(std::size_t position) {
@@ -194,15 +216,13 @@ Segment& DisplayFile::settable_row(SegmentName name) {
 void DisplayFile::set_visibility(SegmentName name, Visibility visibility) {
     Segment& row = settable_row(name);
     row.attributes.visibility = visibility;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 void DisplayFile::set_highlighting(SegmentName name, Highlighting highlighting) {
     Segment& row = settable_row(name);
     row.attributes.highlighting = highlighting;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 void DisplayFile::set_priority(SegmentName name, double priority) {
@@ -211,15 +231,13 @@ void DisplayFile::set_priority(SegmentName name, double priority) {
         fail(ErrorCode::InvalidPriority, "Segment priority is outside [0,1]");
     }
     row.attributes.priority = priority;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 void DisplayFile::set_detectability(SegmentName name, Detectability detectability) {
     Segment& row = settable_row(name);
     row.attributes.detectability = detectability;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 void DisplayFile::set_transform(SegmentName name, const Transform2D& transform) {
@@ -230,8 +248,7 @@ void DisplayFile::set_transform(SegmentName name, const Transform2D& transform) 
         }
     }
     row.attributes.transform = transform;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 // ---- appending --------------------------------------------------------------------------
@@ -244,8 +261,7 @@ void DisplayFile::append(const Instruction& instruction) {
     store_.push_back(instruction); // strong guarantee of push_back
     Segment& row = rows_.back();
     ++row.size;
-    ++row.revision;
-    ++revision_;
+    touch(row);
 }
 
 template <class Op>

@@ -39,7 +39,9 @@ struct Segment {
     std::size_t values_size = 0;
     std::size_t text_start = 0;
     std::size_t text_size = 0;
-    std::uint64_t revision = 0; // changes whenever the segment's contents or attributes do
+    // Changes whenever the segment's contents or attributes do; unique in the process, so an
+    // equal revision means an equal segment.
+    std::uint64_t revision = 0;
 };
 
 // A read-only view of one segment's instructions and operands, for the interpreter.
@@ -145,6 +147,7 @@ public:
 
 private:
     Segment& settable_row(SegmentName name);
+    void touch(Segment& row);
     void remove_contents(std::size_t position);
     void reindex_from(std::size_t position);
     void append(const Instruction& instruction);
