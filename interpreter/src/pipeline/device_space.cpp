@@ -1,5 +1,6 @@
 // Window-to-viewport set-up, clip boxes, drawing order.
 #include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
 
 #include <df/viewing.hpp>
 
@@ -52,6 +53,16 @@ std::vector<const Segment*> drawing_order(const DisplayFile& file) {
         return a->attributes.priority < b->attributes.priority;
     });
     return order;
+}
+
+bool has_raster_operation(const SegmentView& segment) {
+    for (const Instruction& instruction : segment.instructions) {
+        if (std::holds_alternative<op::FloodFill>(instruction) ||
+            std::holds_alternative<op::BoundaryFill>(instruction)) {
+            return true;
+        }
+    }
+    return false;
 }
 
 } // namespace df::pipeline

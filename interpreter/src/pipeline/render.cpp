@@ -4,6 +4,7 @@
 // clipped lines (so the window's boundary never shows as an edge).
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
 #include "pipeline/segment_walker.hpp"
 
 #include "clip/sutherland_hodgman.hpp"
@@ -171,6 +172,28 @@ void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
 }
 
 } // namespace
+
+void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
+                   std::span<const Segment* const> order, PixelView frame,
+                   const raster::DeviceBox& pixels) {
+    raster::Canvas canvas(frame, intersect(pixels, space.clip_pixels));
+    if (canvas.clip().empty()) {
+        return;
+    }
+    // Polygons are clipped to the whole clip region whatever part is drawn, so that any
+    // partition of the frame (bands, damaged rectangles) gives the same pixels.
+    RasterSink sink(canvas, space.clip_rect);
+    for (const Segment* row : order) {
+        const Transform2D to_device = space.window_to_device * row->attributes.transform;
+        const SegmentView segment = file.view(*row);
+        SegmentWalker walker(segment, to_device, background, space.clip_rect, sink);
+        walker.walk();
+        if (row->attributes.highlighting == Highlighting::On) {
+            draw_highlight(canvas, bounds_of(segment, to_device, space, background));
+        }
+    }
+}
+
 } // namespace pipeline
 
 void render(const DisplayFile& file, const View& view, Framebuffer& target) {
@@ -196,18 +219,8 @@ void render(const DisplayFile& file, const View& view, PixelView target) {
     }
     // Device row 0 is the bottom row of the view's frame, the top-left part of target.
     const PixelView frame{target.pixels, fitted.width, fitted.height, target.stride};
-    raster::Canvas canvas(frame, space->clip_pixels);
-    pipeline::RasterSink sink(canvas, space->clip_rect);
-    for (const Segment* row : pipeline::drawing_order(file)) {
-        const Transform2D to_device = space->window_to_device * row->attributes.transform;
-        const SegmentView segment = file.view(*row);
-        pipeline::SegmentWalker walker(segment, to_device, view.background, space->clip_rect, sink);
-        walker.walk();
-        if (row->attributes.highlighting == Highlighting::On) {
-            pipeline::draw_highlight(
-                canvas, pipeline::bounds_of(segment, to_device, *space, view.background));
-        }
-    }
+    const auto order = pipeline::drawing_order(file);
+    pipeline::draw_segments(file, view.background, *space, order, frame, space->clip_pixels);
 }
 
 void render_frame(const DisplayFile& file, const View& view, Frame& frame) {

@@ -1,0 +1,375 @@
+// Renderer: full frames in horizontal bands on a small worker pool, and incremental redraw of
+// damaged rectangles. Both rely on draw_segments giving the same pixels inside any clip box,
+// so they equal df::render exactly; a picture with a flood or boundary fill (which depends on
+// the whole picture) is always drawn whole on one thread.
+#include "pipeline/bounds_sink.hpp"
+#include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
+
+#include <df/renderer.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+namespace df {
+
+namespace {
+
+// A fixed set of workers that run one job over task indices 0 … n-1; the calling thread works
+// too, so a pool of T threads has T-1 workers.
+class WorkerPool {
+public:
+    explicit WorkerPool(unsigned threads) {
+        for (unsigned i = 1; i < threads; ++i) {
+            workers_.emplace_back([this] { work(); });
+        }
+    }
+    ~WorkerPool() {
+        {
+            const std::lock_guard lock(mutex_);
+            stop_ = true;
+        }
+        wake_.notify_all();
+        for (std::thread& t : workers_) {
+            t.join();
+        }
+    }
+    WorkerPool(const WorkerPool&) = delete;
+    WorkerPool& operator=(const WorkerPool&) = delete;
+
+    unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+    void run(unsigned tasks, const std::function<void(unsigned)>& job) {
+        if (workers_.empty() || tasks <= 1) {
+            for (unsigned i = 0; i < tasks; ++i) {
+                job(i);
+            }
+            return;
+        }
+        {
+            const std::lock_guard lock(mutex_);
+            job_ = &job;
+            tasks_ = tasks;
+            next_.store(0);
+            busy_ = static_cast<unsigned>(workers_.size());
+            ++generation_;
+        }
+        wake_.notify_all();
+        take_tasks(job, tasks);
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [this] { return busy_ == 0; });
+        job_ = nullptr;
+    }
+
+private:
+    void take_tasks(const std::function<void(unsigned)>& job, unsigned tasks) {
+        for (unsigned i = next_.fetch_add(1); i < tasks; i = next_.fetch_add(1)) {
+            job(i);
+        }
+    }
+    void work() {
+        std::uint64_t seen = 0;
+        for (;;) {
+            const std::function<void(unsigned)>* job = nullptr;
+            unsigned tasks = 0;
+            {
+                std::unique_lock lock(mutex_);
+                wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+                if (stop_) {
+                    return;
+                }
+                seen = generation_;
+                job = job_;
+                tasks = tasks_;
+            }
+            take_tasks(*job, tasks);
+            {
+                const std::lock_guard lock(mutex_);
+                --busy_;
+            }
+            done_.notify_one();
+        }
+    }
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable done_;
+    const std::function<void(unsigned)>* job_ = nullptr;
+    unsigned tasks_ = 0;
+    std::atomic<unsigned> next_{0};
+    unsigned busy_ = 0;
+    std::uint64_t generation_ = 0;
+    bool stop_ = false;
+};
+
+using raster::DeviceBox;
+
+DeviceBox to_box(const DeviceBounds& b) {
+    return {b.x0, b.y0, b.x1, b.y1};
+}
+
+long long area(const DeviceBox& b) {
+    return b.empty() ? 0 : static_cast<long long>(b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1);
+}
+
+DeviceBox unite(const DeviceBox& a, const DeviceBox& b) {
+    return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+// Adds a rectangle to a damage list, merging it with any rectangle it overlaps or nearly
+// touches (within `slack` pixels), since drawing the same segments twice costs more than a
+// few extra pixels.
+void add_damage(std::vector<DeviceBox>& damage, DeviceBox box) {
+    constexpr int slack = 8;
+    if (box.empty()) {
+        return;
+    }
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (std::size_t i = 0; i < damage.size(); ++i) {
+            const DeviceBox& d = damage[i];
+            if (box.x0 <= d.x1 + slack && d.x0 <= box.x1 + slack && box.y0 <= d.y1 + slack &&
+                d.y0 <= box.y1 + slack) {
+                box = unite(box, d);
+                damage.erase(damage.begin() + static_cast<std::ptrdiff_t>(i));
+                merged = true;
+                break;
+            }
+        }
+    }
+    damage.push_back(box);
+}
+
+// What a buffer shows of one segment.
+struct SegmentState {
+    SegmentName name = 0;
+    std::uint64_t revision = 0;
+    DeviceBox bounds; // empty when invisible or drawing nothing
+};
+
+struct Snapshot {
+    bool valid = false;
+    View view;
+    std::vector<SegmentState> segments; // sorted by name
+};
+
+} // namespace
+
+struct Renderer::Impl {
+    explicit Impl(const RenderOptions& o)
+        : options(o),
+          pool(o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency())) {}
+
+    struct CacheEntry {
+        std::uint64_t revision = 0;
+        DeviceBounds bounds;
+        bool raster_operation = false;
+    };
+
+    RenderOptions options;
+    WorkerPool pool;
+    Frame frame;
+    Snapshot shown[2]; // what each of the frame's two buffers holds
+    int back = 0;      // which of shown[] is the back buffer
+    std::unordered_map<SegmentName, CacheEntry> cache;
+    std::optional<View> cache_view;
+    RenderStats stats;
+
+    const CacheEntry& entry(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                            const View& view, const Segment& row) {
+        if (!cache_view || !(*cache_view == view)) {
+            cache.clear();
+            cache_view = view;
+        }
+        CacheEntry& e = cache[row.name];
+        if (e.revision != row.revision) {
+            const Transform2D to_device = space.window_to_device * row.attributes.transform;
+            const SegmentView segment = file.view(row);
+            e.bounds = pipeline::bounds_of(segment, to_device, space, view.background);
+            if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
+                // The highlight frame lies two pixels outside the bounds.
+                e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
+            }
+            e.raster_operation = pipeline::has_raster_operation(segment);
+            e.revision = row.revision;
+        }
+        return e;
+    }
+
+    void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
+                   std::span<const Segment* const> order, PixelView target, bool parallel) {
+        const unsigned bands = parallel ? pool.threads() * 2 : 1;
+        const int height = target.height;
+        stats.threads = parallel ? pool.threads() : 1;
+        pool.run(bands, [&](unsigned band) {
+            // Device rows [y0, y1] of this band; memory rows are filled with the background.
+            const int y0 = static_cast<int>(static_cast<long long>(height) * band / bands);
+            const int y1 =
+                static_cast<int>(static_cast<long long>(height) * (band + 1) / bands) - 1;
+            for (int y = y0; y <= y1; ++y) {
+                std::fill_n(target.row(height - 1 - y), target.width, view.background.argb);
+            }
+            pipeline::draw_segments(file, view.background, space, order, target,
+                                    DeviceBox{0, y0, target.width - 1, y1});
+        });
+        stats.full = true;
+        stats.damaged_rects = 0;
+        stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
+        stats.segments_drawn = order.size() * (parallel ? bands : 1);
+    }
+};
+
+Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+const Framebuffer& Renderer::front() const {
+    return impl_->frame.front();
+}
+const RenderStats& Renderer::last_stats() const {
+    return impl_->stats;
+}
+unsigned Renderer::threads() const {
+    return impl_->pool.threads();
+}
+
+void Renderer::render(const DisplayFile& file, const View& view, Framebuffer& target) {
+    Impl& s = *impl_;
+    const int width = std::max(0, view.width);
+    const int height = std::max(0, view.height);
+    if (target.width() != width || target.height() != height) {
+        target.resize(width, height, view.background);
+    }
+    const auto space = pipeline::device_space(view);
+    if (!space || width == 0 || height == 0) {
+        target.clear(view.background);
+        return;
+    }
+    const auto order = pipeline::drawing_order(file);
+    bool whole = false;
+    for (const Segment* row : order) {
+        whole = whole || s.entry(file, *space, view, *row).raster_operation;
+    }
+    s.draw_full(file, view, *space, order, target.view(), !whole);
+}
+
+DeviceBounds Renderer::bounds(const DisplayFile& file, const View& view, SegmentName name) {
+    const auto space = pipeline::device_space(view);
+    const auto row = file.segment(name);
+    if (!space || !row) {
+        return DeviceBounds{};
+    }
+    return impl_->entry(file, *space, view, *row).bounds;
+}
+
+const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& view) {
+    Impl& s = *impl_;
+    const int width = std::max(0, view.width);
+    const int height = std::max(0, view.height);
+    if (s.frame.width() != width || s.frame.height() != height) {
+        s.frame.resize(width, height);
+        s.shown[0] = {};
+        s.shown[1] = {};
+    }
+    Framebuffer& target = s.frame.back();
+    Snapshot& old = s.shown[s.back];
+    Snapshot now;
+    now.valid = true;
+    now.view = view;
+    const auto space = pipeline::device_space(view);
+    if (!space || width == 0 || height == 0) {
+        target.clear(view.background);
+        s.shown[s.back] = now;
+        s.frame.swap();
+        s.back = 1 - s.back;
+        return s.frame.front();
+    }
+    const auto order = pipeline::drawing_order(file);
+    bool whole = false;
+    for (const Segment& row : file.segments()) {
+        SegmentState state{row.name, row.revision, DeviceBox{}};
+        if (row.attributes.visibility == Visibility::Visible && row.size > 0) {
+            const Impl::CacheEntry& e = s.entry(file, *space, view, row);
+            state.bounds = to_box(e.bounds);
+            whole = whole || e.raster_operation;
+        }
+        now.segments.push_back(state);
+    }
+    std::sort(now.segments.begin(), now.segments.end(),
+              [](const SegmentState& a, const SegmentState& b) { return a.name < b.name; });
+
+    // The damage: old and new bounds of every segment that changed, appeared or went away.
+    std::vector<DeviceBox> damage;
+    const bool can_patch =
+        s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
+    if (can_patch) {
+        std::size_t i = 0;
+        std::size_t j = 0;
+        while (i < old.segments.size() || j < now.segments.size()) {
+            const SegmentState* a = i < old.segments.size() ? &old.segments[i] : nullptr;
+            const SegmentState* b = j < now.segments.size() ? &now.segments[j] : nullptr;
+            if (a && (!b || a->name < b->name)) {
+                add_damage(damage, a->bounds);
+                ++i;
+            } else if (b && (!a || b->name < a->name)) {
+                add_damage(damage, b->bounds);
+                ++j;
+            } else {
+                if (a->revision != b->revision) {
+                    add_damage(damage, a->bounds);
+                    add_damage(damage, b->bounds);
+                }
+                ++i;
+                ++j;
+            }
+        }
+    }
+    long long damaged_area = 0;
+    for (DeviceBox& d : damage) {
+        d = intersect(d, space->clip_pixels);
+        damaged_area += area(d);
+    }
+    const long long frame_area = static_cast<long long>(width) * height;
+    if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
+        s.draw_full(file, view, *space, order, target.view(), !whole);
+    } else {
+        // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
+        // in priority order, clipped to it.
+        const PixelView pixels = target.view();
+        s.stats = RenderStats{false, 0, 0, 0, 1};
+        std::vector<const Segment*> touching;
+        for (const DeviceBox& d : damage) {
+            if (d.empty()) {
+                continue;
+            }
+            for (int y = d.y0; y <= d.y1; ++y) {
+                std::fill_n(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
+                            view.background.argb);
+            }
+            touching.clear();
+            for (const Segment* row : order) {
+                const DeviceBox b = to_box(s.entry(file, *space, view, *row).bounds);
+                if (!intersect(b, d).empty()) {
+                    touching.push_back(row);
+                }
+            }
+            pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
+            ++s.stats.damaged_rects;
+            s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
+            s.stats.segments_drawn += touching.size();
+        }
+    }
+    s.shown[s.back] = std::move(now);
+    s.frame.swap();
+    s.back = 1 - s.back;
+    return s.frame.front();
+}
+
+} // namespace df

@@ -1,0 +1,242 @@
+// The Renderer's fast paths against the plain path: banded multi-threaded full frames and
+// incremental redraw of damaged rectangles give exactly the pixels of df::render.
+#include <df/display_file.hpp>
+#include <df/interpreter.hpp>
+#include <df/renderer.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <random>
+
+using df::Point;
+
+namespace {
+
+// A random segment's contents: a few primitives of every family, some translucent.
+void random_contents(df::DisplayFile& file, std::mt19937_64& rng, int width, int height) {
+    auto x = [&] {
+        return static_cast<double>(rng() % static_cast<unsigned>(width + 40)) - 20;
+    };
+    auto y = [&] {
+        return static_cast<double>(rng() % static_cast<unsigned>(height + 40)) - 20;
+    };
+    const int n = 1 + static_cast<int>(rng() % 4);
+    for (int k = 0; k < n; ++k) {
+        const std::uint32_t alpha = rng() % 3 == 0 ? 0x80000000u : 0xFF000000u;
+        file.set_color(df::Color{alpha | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        file.set_fill(rng() % 2 ? df::FillStyle::Solid : df::FillStyle::Hatch,
+                      df::Color{alpha | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        file.set_line_width(1 + static_cast<std::uint32_t>(rng() % 3));
+        switch (rng() % 8) {
+        case 0:
+            file.move({x(), y()});
+            file.line({x(), y()});
+            break;
+        case 1: {
+            const std::array<Point, 4> p{{{x(), y()}, {x(), y()}, {x(), y()}, {x(), y()}}};
+            file.polygon(p);
+            break;
+        }
+        case 2:
+            file.fill_circle({x(), y()}, static_cast<double>(rng() % 30));
+            break;
+        case 3:
+            file.ellipse({x(), y()}, static_cast<double>(rng() % 30), 5);
+            break;
+        case 4:
+            file.text({x(), y()}, "seg");
+            break;
+        case 5:
+            file.pie_slice({x(), y()}, 20, static_cast<double>(rng() % 360), 200);
+            break;
+        case 6: {
+            const std::array<Point, 3> p{{{x(), y()}, {x(), y()}, {x(), y()}}};
+            file.bezier(p);
+            break;
+        }
+        default:
+            file.mark({x(), y()});
+            break;
+        }
+    }
+}
+
+df::View view_of(int width, int height) {
+    df::View view;
+    view.width = width;
+    view.height = height;
+    return view;
+}
+
+} // namespace
+
+TEST_CASE("A banded multi-threaded full frame equals the single-threaded render") {
+    std::mt19937_64 rng(31);
+    df::Renderer renderer(df::RenderOptions{4, df::Incremental::Off});
+    for (int i = 0; i < 40; ++i) {
+        df::DisplayFile file;
+        for (int s = 1; s <= 6; ++s) {
+            file.create_segment(s);
+            random_contents(file, rng, 160, 120);
+            file.close_segment();
+            file.set_transform(
+                s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360), {80, 60}));
+            file.set_priority(s, static_cast<double>(rng() % 3) / 2);
+        }
+        df::View view = view_of(160, 120);
+        if (i % 3 == 0) {
+            view.viewport = df::Box{10, 15, 150, 100};
+        }
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        df::Framebuffer actual;
+        renderer.render(file, view, actual);
+        CAPTURE(i);
+        REQUIRE(actual == expected);
+        REQUIRE(renderer.render_frame(file, view) == expected);
+    }
+}
+
+TEST_CASE("Incremental redraw after random edits equals a full redraw, frame after frame") {
+    std::mt19937_64 rng(20261213);
+    int incremental = 0;
+    for (int run = 0; run < 8; ++run) {
+        df::Renderer renderer(df::RenderOptions{2, df::Incremental::On});
+        df::DisplayFile file;
+        const int segments = 30;
+        for (int s = 1; s <= segments; ++s) {
+            file.create_segment(s);
+            random_contents(file, rng, 200, 150);
+            file.close_segment();
+        }
+        df::View view = view_of(200, 150);
+        for (int frame = 0; frame < 40; ++frame) {
+            // A few edits: transforms, visibility, priority, highlight, contents, delete,
+            // create, rename, segment 0.
+            const int edits = 1 + static_cast<int>(rng() % 3);
+            for (int e = 0; e < edits; ++e) {
+                const df::SegmentName n = 1 + static_cast<df::SegmentName>(rng() % segments);
+                const bool exists = file.contains(n);
+                switch (rng() % 8) {
+                case 0:
+                    if (exists) {
+                        file.set_transform(
+                            n, df::Transform2D::translate(static_cast<double>(rng() % 21) - 10,
+                                                          static_cast<double>(rng() % 21) - 10));
+                    }
+                    break;
+                case 1:
+                    if (exists) {
+                        file.set_visibility(n, rng() % 2 ? df::Visibility::Visible
+                                                         : df::Visibility::Invisible);
+                    }
+                    break;
+                case 2:
+                    if (exists) {
+                        file.set_priority(n, static_cast<double>(rng() % 5) / 4);
+                    }
+                    break;
+                case 3:
+                    if (exists) {
+                        file.set_highlighting(n, rng() % 2 ? df::Highlighting::On
+                                                           : df::Highlighting::Off);
+                    }
+                    break;
+                case 4:
+                    if (exists) {
+                        file.delete_segment(n);
+                    } else {
+                        file.create_segment(n);
+                        random_contents(file, rng, 200, 150);
+                        file.close_segment();
+                    }
+                    break;
+                case 5:
+                    if (exists && !file.contains(n + 100)) {
+                        file.rename_segment(n, n + 100); // and back later, by delete/create
+                    }
+                    break;
+                case 6:
+                    file.new_frame();
+                    random_contents(file, rng, 200, 150); // into segment 0
+                    break;
+                default:
+                    if (exists) {
+                        file.set_transform(n, df::Transform2D::rotate_about(
+                                                  static_cast<double>(rng() % 360), {100, 75}));
+                    }
+                    break;
+                }
+            }
+            df::Framebuffer expected;
+            df::render(file, view, expected);
+            const df::Framebuffer& actual = renderer.render_frame(file, view);
+            CAPTURE(run, frame);
+            REQUIRE(actual == expected);
+            incremental += renderer.last_stats().full ? 0 : 1;
+        }
+    }
+    CHECK(incremental > 20); // the incremental path was really taken
+}
+
+TEST_CASE("Moving a few segments of many redraws only their damaged rectangles") {
+    df::DisplayFile file;
+    for (int s = 1; s <= 100; ++s) {
+        file.create_segment(s);
+        file.set_fill(df::FillStyle::Solid,
+                      df::bgi_palette[static_cast<std::size_t>(s % 15 + 1)].color);
+        file.fill_circle({static_cast<double>((s * 37) % 600), static_cast<double>((s * 53) % 400)},
+                         10);
+        file.close_segment();
+    }
+    const df::View view = view_of(640, 480);
+    df::Renderer renderer;
+    renderer.render_frame(file, view);
+    renderer.render_frame(file, view); // both buffers hold the picture now
+    file.set_transform(7, df::Transform2D::translate(5, 0));
+    file.set_transform(50, df::Transform2D::translate(0, 5));
+    const df::Framebuffer& frame = renderer.render_frame(file, view);
+    const df::RenderStats& stats = renderer.last_stats();
+    CHECK_FALSE(stats.full);
+    CHECK(stats.damaged_pixels < 640u * 480u / 50u);
+    df::Framebuffer expected;
+    df::render(file, view, expected);
+    CHECK(frame == expected);
+}
+
+TEST_CASE("A flood fill anywhere makes every frame a full single-threaded redraw") {
+    df::DisplayFile file;
+    file.create_segment(1);
+    file.rect({10, 10}, {50, 50});
+    file.set_fill(df::FillStyle::Solid, df::colors::red);
+    file.flood_fill({30, 30});
+    file.close_segment();
+    file.create_segment(2);
+    file.circle({100, 100}, 20);
+    file.close_segment();
+    df::Renderer renderer;
+    const df::View view = view_of(160, 160);
+    renderer.render_frame(file, view);
+    file.set_transform(2, df::Transform2D::translate(3, 3));
+    const df::Framebuffer& frame = renderer.render_frame(file, view);
+    CHECK(renderer.last_stats().full);
+    CHECK(renderer.last_stats().threads == 1);
+    df::Framebuffer expected;
+    df::render(file, view, expected);
+    CHECK(frame == expected);
+}
+
+TEST_CASE("Renderer bounds equal segment_bounds and follow changes") {
+    df::DisplayFile file;
+    file.create_segment(1);
+    file.circle({50, 50}, 10);
+    file.close_segment();
+    df::Renderer renderer;
+    const df::View view = view_of(100, 100);
+    CHECK(renderer.bounds(file, view, 1) == df::segment_bounds(file, view, 1));
+    file.set_transform(1, df::Transform2D::translate(20, 0));
+    CHECK(renderer.bounds(file, view, 1) == df::segment_bounds(file, view, 1));
+    CHECK(renderer.bounds(file, view, 9).empty());
+}
