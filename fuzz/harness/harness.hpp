@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,9 +36,13 @@ struct RenderCase {
     std::size_t refused = 0; // of which threw df::Error
 };
 
+// Called at each `frame` opcode of the input with the case decoded so far.
+using FrameCallback = std::function<void(const RenderCase&)>;
+
 // Decodes the bytes (see render_input.cpp for the layout). Every call that throws df::Error
 // must leave the display file as it was (checked).
-RenderCase decode_render_case(std::span<const std::uint8_t> data);
+RenderCase decode_render_case(std::span<const std::uint8_t> data,
+                              const FrameCallback& on_frame = {});
 
 // The case as text: target size, view, segment table and listing (to read what an input does).
 std::string describe(const RenderCase& render_case);
@@ -48,9 +53,11 @@ std::string describe(const RenderCase& render_case);
 Framebuffer render_guarded(const DisplayFile& file, const View& view, int width, int height,
                            std::uint32_t garbage);
 
-// decode_render_case, then: render into two guarded targets holding different garbage (the
-// pictures must be equal and no guard touched), into a Framebuffer (equal to the PixelView
-// picture when the sizes agree), and pick and segment_bounds queries; none may crash or hang.
+// decode_render_case, with a df::Renderer (two threads, incremental) drawing a frame at each
+// `frame` opcode and at the end, which must equal df::render; then render into two guarded
+// targets holding different garbage (the pictures must be equal and no guard touched), into a
+// Framebuffer (equal to the PixelView picture when the sizes agree), and pick and
+// segment_bounds queries; none may crash or hang.
 void fuzz_render(std::span<const std::uint8_t> data);
 
 } // namespace df::fuzz

@@ -10,6 +10,7 @@
 #include <df/interpreter.hpp>
 #include <df/names.hpp>
 #include <df/print.hpp>
+#include <df/renderer.hpp>
 
 #include <algorithm>
 #include <climits>
@@ -36,7 +37,8 @@ Limits fuzz_limits() {
 
 class Decoder {
 public:
-    explicit Decoder(std::span<const std::uint8_t> data) : in_(data) {
+    Decoder(std::span<const std::uint8_t> data, const FrameCallback& on_frame)
+        : in_(data), on_frame_(on_frame) {
         case_.file = DisplayFile(fuzz_limits());
     }
 
@@ -145,13 +147,20 @@ private:
 
     // One API call; a df::Error must leave the display file exactly as it was.
     void call() {
+        const std::size_t opcode = in_.below(42);
+        if (opcode == 41) {
+            if (on_frame_) {
+                on_frame_(case_);
+            }
+            return;
+        }
         DisplayFile& f = case_.file;
         const DisplayFile before = f;
         const AttributeState attributes = f.current_attributes();
         const std::uint64_t revision = f.revision();
         ++case_.calls;
         try {
-            apply(f, in_.below(41));
+            apply(f, opcode);
         } catch (const Error& error) {
             ++case_.refused;
             if (!(f == before) || !(f.current_attributes() == attributes) ||
@@ -317,6 +326,7 @@ private:
     }
 
     ByteReader in_;
+    const FrameCallback& on_frame_;
     RenderCase case_;
 };
 
@@ -328,8 +338,8 @@ std::uint32_t garbage_at(std::size_t i, std::uint32_t garbage) {
 
 } // namespace
 
-RenderCase decode_render_case(std::span<const std::uint8_t> data) {
-    return Decoder(data).run();
+RenderCase decode_render_case(std::span<const std::uint8_t> data, const FrameCallback& on_frame) {
+    return Decoder(data, on_frame).run();
 }
 
 std::string describe(const RenderCase& c) {
@@ -380,8 +390,39 @@ Framebuffer render_guarded(const DisplayFile& file, const View& view, int width,
     return picture;
 }
 
+namespace {
+
+// The frame the Framebuffer paths allocate, in pixels; they are only exercised for small ones.
+long long frame_area(const View& view) {
+    return static_cast<long long>(std::clamp(view.width, 0, max_frame_dimension)) *
+           std::clamp(view.height, 0, max_frame_dimension);
+}
+
+constexpr long long max_checked_area = 1 << 16;
+
+// The Renderer's frame (banded on two threads, incremental when it can) equals df::render.
+void check_renderer_frame(Renderer& renderer, const RenderCase& c) {
+    if (frame_area(c.view) > max_checked_area) {
+        return;
+    }
+    const Framebuffer& frame = renderer.render_frame(c.file, c.view);
+    Framebuffer expected;
+    render(c.file, c.view, expected);
+    if (!(frame == expected)) {
+        fuzz_failure("Renderer::render_frame differs from df::render (" +
+                     std::string(renderer.last_stats().full ? "full" : "incremental") + " redraw)");
+    }
+}
+
+} // namespace
+
 void fuzz_render(std::span<const std::uint8_t> data) {
-    const RenderCase c = decode_render_case(data);
+    Renderer renderer(RenderOptions{2, Incremental::On});
+    const FrameCallback on_frame = [&](const RenderCase& c) {
+        check_renderer_frame(renderer, c);
+    };
+    const RenderCase c = decode_render_case(data, on_frame);
+    check_renderer_frame(renderer, c);
     const Framebuffer first = render_guarded(c.file, c.view, c.target_width, c.target_height, 1);
     const Framebuffer second =
         render_guarded(c.file, c.view, c.target_width, c.target_height, 0xC0FFEE);
@@ -389,10 +430,11 @@ void fuzz_render(std::span<const std::uint8_t> data) {
         fuzz_failure("render's picture depends on what the target held before");
     }
     // The Framebuffer overload allocates view.width x view.height: only for small views here.
-    if (c.view.width >= 0 && c.view.width <= 64 && c.view.height >= 0 && c.view.height <= 64) {
+    if (frame_area(c.view) <= max_checked_area) {
         Framebuffer framebuffer(3, 5);
         render(c.file, c.view, framebuffer);
-        if (framebuffer.width() != c.view.width || framebuffer.height() != c.view.height) {
+        if (framebuffer.width() != std::clamp(c.view.width, 0, max_frame_dimension) ||
+            framebuffer.height() != std::clamp(c.view.height, 0, max_frame_dimension)) {
             fuzz_failure("render(Framebuffer&) did not size the target to the view");
         }
         if (c.view.width == c.target_width && c.view.height == c.target_height &&

@@ -7,6 +7,7 @@
 #include <df/display_file.hpp>
 #include <df/interpreter.hpp>
 #include <df/print.hpp>
+#include <df/renderer.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -604,6 +605,13 @@ TEST_CASE("Hostile input: frame sizes 0, negative and huge give frames within th
         CHECK(frame.height() == expected_height);
         // Into a small target of the caller's the view is cut to the target.
         (void)df::fuzz::render_guarded(file, view, 5, 3, 11);
+        // The Renderer allocates its frames within the same limit, and draws the same pixels.
+        df::Renderer renderer(df::RenderOptions{2, df::Incremental::On});
+        const df::Framebuffer& shown = renderer.render_frame(file, view);
+        CHECK(shown == frame);
+        df::Framebuffer target;
+        renderer.render(file, view, target);
+        CHECK(target == frame);
     }
 }
 

@@ -21,10 +21,10 @@ struct Box {
 
 enum class Clipping : std::uint8_t { Off, On };
 
-// The largest frame width and height that render(…, Framebuffer&) allocates (16384x16384 is
-// 1 GiB): a bigger view gets a target of at most this size, drawn as render(…, PixelView) draws
-// a view bigger than its target. So a hostile `size 100000 100000` cannot exhaust memory. To
-// draw bigger pictures, render into a PixelView of memory you own. Scripts refuse such sizes.
+// The largest frame width and height that render(…, Framebuffer&) and Renderer allocate
+// (16384x16384 is 1 GiB): a bigger view gets a frame of at most this size, drawn as
+// render(…, PixelView) draws a view bigger than its target. So a hostile `size 100000 100000`
+// cannot exhaust memory. To draw bigger pictures, render into a PixelView of memory you own.
 inline constexpr int max_frame_dimension = 16384;
 
 struct View {

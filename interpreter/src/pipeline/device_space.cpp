@@ -20,6 +20,12 @@ int pixel_of(double v) {
     return static_cast<int>(std::floor(v));
 }
 
+View within_frame_limit(View view) {
+    view.width = std::clamp(view.width, 0, max_frame_dimension);
+    view.height = std::clamp(view.height, 0, max_frame_dimension);
+    return view;
+}
+
 std::optional<DeviceSpace> device_space(const View& view) {
     const auto map = window_to_viewport(view.window_or_frame(), view.viewport_or_frame());
     if (!map) {

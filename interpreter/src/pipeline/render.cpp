@@ -196,11 +196,10 @@ void draw_segments(const DisplayFile& file, Color background, const DeviceSpace&
 
 } // namespace pipeline
 
-void render(const DisplayFile& file, const View& view, Framebuffer& target) {
-    const int width = std::clamp(view.width, 0, max_frame_dimension);
-    const int height = std::clamp(view.height, 0, max_frame_dimension);
-    if (target.width() != width || target.height() != height) {
-        target.resize(width, height, view.background);
+void render(const DisplayFile& file, const View& requested, Framebuffer& target) {
+    const View view = pipeline::within_frame_limit(requested);
+    if (target.width() != view.width || target.height() != view.height) {
+        target.resize(view.width, view.height, view.background);
     }
     render(file, view, target.view());
 }

@@ -240,8 +240,9 @@ unsigned Renderer::threads() const {
     return impl_->pool.threads();
 }
 
-void Renderer::render(const DisplayFile& file, const View& view, Framebuffer& target) {
+void Renderer::render(const DisplayFile& file, const View& requested, Framebuffer& target) {
     Impl& s = *impl_;
+    const View view = pipeline::within_frame_limit(requested);
     const int width = std::max(0, view.width);
     const int height = std::max(0, view.height);
     if (target.width() != width || target.height() != height) {
@@ -269,8 +270,9 @@ DeviceBounds Renderer::bounds(const DisplayFile& file, const View& view, Segment
     return impl_->entry(file, *space, view, *row).bounds;
 }
 
-const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& view) {
+const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& requested) {
     Impl& s = *impl_;
+    const View view = pipeline::within_frame_limit(requested);
     const int width = std::max(0, view.width);
     const int height = std::max(0, view.height);
     if (s.frame.width() != width || s.frame.height() != height) {
