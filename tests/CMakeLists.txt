@@ -59,3 +59,12 @@ if(DF_VALGRIND)
                       "[hostile]~[render]~[large],[png]~[large],Hostile input: huge line widths*")
   endif()
 endif()
+
+# ThreadSanitizer (the tsan preset) over the tests of the one component with threads, the
+# Renderer's banded frames.
+if(DF_SANITIZE_THREAD)
+  add_test(NAME "tsan: the Renderer threads (tests/interpreter/renderer_test.cpp)"
+    COMMAND interpreter_tests "-#" "[#renderer_test]")
+  set_tests_properties("tsan: the Renderer threads (tests/interpreter/renderer_test.cpp)"
+    PROPERTIES LABELS tsan)
+endif()
