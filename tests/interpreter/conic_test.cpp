@@ -861,6 +861,30 @@ TEST_CASE("Pie slices and sectors: the wedge of the fill, outlined by the arc an
     }
 }
 
+TEST_CASE("Opaque outlines, the fast path, equal the seed's pixels whole and clipped") {
+    const std::uint64_t seed = 2024;
+    CAPTURE(seed);
+    SplitMix64 random{seed};
+    for (int i = 0; i < 200; ++i) {
+        const bool circle = i % 2 == 0;
+        const int rx = random.range(0, 40);
+        const int ry = circle ? rx : random.range(0, 40);
+        // Centres inside and near the edges of a 60x50 canvas: whole and clipped conics.
+        const int cx = random.range(-10, 70);
+        const int cy = random.range(-10, 60);
+        CAPTURE(circle, rx, ry, cx, cy);
+        Image image(60, 50);
+        Canvas canvas = image.canvas();
+        circle ? raster::stroke_circle(canvas, cx, cy, rx, df::colors::white)
+               : raster::stroke_ellipse(canvas, cx, cy, rx, ry, df::colors::white);
+        const PixelSet expected = filter(
+            circle ? seed_circle(cx, cy, rx) : seed_ellipse(cx, cy, rx, ry), [](const Pixel& p) {
+                return p.first >= 0 && p.first < 60 && p.second >= 0 && p.second < 50;
+            });
+        REQUIRE(image.touched() == expected);
+    }
+}
+
 TEST_CASE("Patterned fills keep the framebuffer-anchored pattern") {
     Image image(16, 16);
     Canvas canvas = image.canvas();
@@ -871,6 +895,16 @@ TEST_CASE("Patterned fills keep the framebuffer-anchored pattern") {
     for (const Pixel& p : hull_rows(seed_circle(8, 8, 6))) {
         const Color expected = p.first % 2 == 0 ? df::colors::white : df::colors::blue;
         REQUIRE(image.at(p.first, p.second) == expected.argb);
+    }
+    Image outlined(16, 16);
+    Canvas outlined_canvas = outlined.canvas();
+    raster::fill_ellipse(outlined_canvas, 8, 8, 7, 4, stripes, df::colors::red);
+    const PixelSet outline = seed_ellipse(8, 8, 7, 4);
+    for (const Pixel& p : hull_rows(outline)) {
+        const Color expected = outline.count(p) != 0 ? df::colors::red
+                               : p.first % 2 == 0    ? df::colors::white
+                                                     : df::colors::blue;
+        REQUIRE(outlined.at(p.first, p.second) == expected.argb);
     }
 }
 

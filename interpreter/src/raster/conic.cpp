@@ -336,6 +336,21 @@ QuadrantRun RadiusLine::row(std::int64_t y) const {
 
 namespace {
 
+// cot(degrees): with it, where a boundary ray crosses a row (infinite when parallel to it).
+double cotangent(double degrees) {
+    const double t = degrees * (std::numbers::pi / 180.0);
+    return std::cos(t) / std::sin(t);
+}
+
+// An arc range with the cotangents of its boundary rays.
+struct AngleRange {
+    ArcRange range;
+    double cot_start;
+    double cot_end;
+    explicit AngleRange(const ArcRange& r)
+        : range(r), cot_start(cotangent(r.start)), cot_end(cotangent(r.end)) {}
+};
+
 struct CircleRows {
     i64 radius;
     QuadrantRun run(i64 y) const { return circle_quadrant_run(radius, y); }
@@ -351,6 +366,8 @@ struct CircleConic {
     }
     CircleRows rows() const { return {radius}; }
     double angle(i64 x, i64 y) const { return polar_angle(x, y); }
+    // The x where the ray with this cotangent crosses row y (x / y = cot t).
+    double crossing_x(i64 y, double cot) const { return static_cast<double>(y) * cot; }
     bool degenerate() const { return radius == 0; }
     i64 radius_x() const { return radius; }
     i64 radius_y() const { return radius; }
@@ -367,6 +384,12 @@ struct EllipseConic {
     }
     EllipseQuadrant rows() const { return {rx, ry}; }
     double angle(i64 x, i64 y) const { return elliptic_angle(x, y, rx, ry); }
+    // The x where the ray with this cotangent crosses row y: x ry / (y rx) = cot t.
+    double crossing_x(i64 y, double cot) const {
+        return degenerate() ? static_cast<double>(y) * cot
+                            : static_cast<double>(y) * static_cast<double>(rx) * cot /
+                                  static_cast<double>(ry);
+    }
     bool degenerate() const { return rx == 0 || ry == 0; }
     i64 radius_x() const { return rx; }
     i64 radius_y() const { return ry; }
@@ -467,6 +490,115 @@ void for_each_outline_piece(const QuadrantRun& run, Fn&& fn) {
 // ---------------------------------------------------------------------------------------------
 // Outlines and fills
 
+// A small circle outline wholly inside the clip box in an opaque color: row pointers instead
+// of per-pixel row arithmetic and checks.
+void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
+    std::uint32_t* const centre = canvas.row(cy) + cx;
+    if (r == 0) {
+        *centre = value;
+        return;
+    }
+    // Device row cy + k is k rows up, i.e. -k * stride in memory. The seed's loop with the
+    // row offsets of x and y kept incrementally; the axis and diagonal points outside the loop.
+    const std::ptrdiff_t stride = canvas.row(cy) - canvas.row(cy + 1);
+    std::ptrdiff_t x = 0;
+    std::ptrdiff_t y = r;
+    std::ptrdiff_t p = 1 - y;
+    std::ptrdiff_t xs = 0;
+    std::ptrdiff_t ys = y * stride;
+    centre[-ys] = value;
+    centre[ys] = value;
+    centre[y] = value;
+    centre[-y] = value;
+    for (;;) {
+        ++x;
+        xs += stride;
+        if (p < 0) {
+            p += 2 * x + 1;
+        } else {
+            --y;
+            ys -= stride;
+            p += 2 * (x - y) + 1;
+        }
+        if (x >= y) {
+            break;
+        }
+        centre[-ys + x] = value;
+        centre[-ys - x] = value;
+        centre[ys + x] = value;
+        centre[ys - x] = value;
+        centre[-xs + y] = value;
+        centre[-xs - y] = value;
+        centre[xs + y] = value;
+        centre[xs - y] = value;
+    }
+    if (x == y) {
+        centre[-ys + x] = value;
+        centre[-ys - x] = value;
+        centre[ys + x] = value;
+        centre[ys - x] = value;
+    }
+}
+
+// A small ellipse outline wholly inside the clip box in an opaque color (4-way symmetry, each
+// pixel once). Captures by value: captured references would be reloaded after every store.
+void opaque_ellipse_outline_inside(Canvas& canvas, int cx, int cy, int rx, int ry,
+                                   std::uint32_t value) {
+    std::uint32_t* const centre = canvas.row(cy) + cx;
+    const std::ptrdiff_t stride = ry > 0 ? canvas.row(cy) - canvas.row(cy + 1) : 0;
+    walk_ellipse_quadrant(rx, ry, [centre, stride, value](int x, int y) {
+        const std::ptrdiff_t ys = y * stride;
+        centre[-ys + x] = value;
+        if (x != 0) {
+            centre[-ys - x] = value;
+        }
+        if (y != 0) {
+            centre[ys + x] = value;
+            if (x != 0) {
+                centre[ys - x] = value;
+            }
+        }
+    });
+}
+
+// A small conic wholly inside the clip box, filled: its rows straight to the canvas spans (whose
+// loop the compiler vectorises), in int, no 64-bit clamping.
+template <class Conic>
+void fill_inside(Canvas& canvas, int cx, int cy, const Conic& conic, const Paint& fill,
+                 std::optional<Color> outline) {
+    if (!outline && !fill.patterned) {
+        auto row = [&canvas, cx, cy, color = fill.color](const QuadrantRun& run) {
+            const int y = static_cast<int>(run.y);
+            const int right = static_cast<int>(run.right);
+            canvas.span(cy + y, cx - right, cx + right, color);
+            if (y != 0) {
+                canvas.span(cy - y, cx - right, cx + right, color);
+            }
+        };
+        conic.walk_runs(row);
+        return;
+    }
+    auto row = [&canvas, &fill, cx, cy, outline](const QuadrantRun& run) {
+        const int left = static_cast<int>(run.left);
+        const int right = static_cast<int>(run.right);
+        for_both_rows(run.y, [&](i64 dy) {
+            const int y = cy + static_cast<int>(dy);
+            if (!outline) {
+                canvas.span(y, cx - right, cx + right, fill);
+                return;
+            }
+            if (left == 0) {
+                canvas.span(y, cx - right, cx + right, *outline);
+                return;
+            }
+            canvas.span(y, cx - right, cx - left, *outline);
+            canvas.span(y, cx - left + 1, cx + left - 1, fill);
+            canvas.span(y, cx + left, cx + right, *outline);
+        });
+    };
+    conic.walk_runs(row);
+}
+
 template <class Conic>
 void outline_rows(Canvas& canvas, i64 cx, i64 cy, const Conic& conic, Color color) {
     for_each_run(conic, canvas.clip(), cy, [&](const QuadrantRun& run) {
@@ -544,26 +676,84 @@ i64 first_true(i64 a, i64 b, Pred&& pred) {
     return lo;
 }
 
-// Calls emit(a', b') for the sub-intervals of [a, b] (offsets in row dy) whose pixel-centre
-// angle lies in the range; the centre pixel belongs to every non-empty range. Along a row the
-// angle is monotonic (non-increasing for dy >= 0, non-decreasing below), so each of the range's
-// two plain intervals [start, end] and [-inf, end - 360] meets the row in one interval.
-template <class Angle, class Emit>
-void for_each_in_range(i64 dy, i64 a, i64 b, const ArcRange& range, const Angle& angle,
-                       Emit&& emit) {
-    if (a > b) {
-        return;
+// first_true, searching outwards from a guess in [a, b] (galloping, then bisection).
+template <class Pred>
+i64 first_true_near(i64 a, i64 b, i64 guess, Pred&& pred) {
+    i64 step = 1;
+    if (pred(guess)) {
+        i64 known_true = guess;
+        for (;;) {
+            const i64 probe = known_true - step;
+            if (probe < a) {
+                return first_true(a, known_true - 1, pred);
+            }
+            if (!pred(probe)) {
+                return first_true(probe + 1, known_true - 1, pred);
+            }
+            known_true = probe;
+            step *= 2;
+        }
     }
-    if (range.full) {
+    i64 known_false = guess;
+    for (;;) {
+        const i64 probe = known_false + step;
+        if (probe > b) {
+            return first_true(known_false + 1, b, pred);
+        }
+        if (pred(probe)) {
+            return first_true(known_false + 1, probe - 1, pred);
+        }
+        known_false = probe;
+        step *= 2;
+    }
+}
+
+// Whether every angle in [lo, hi] lies in the range, and whether none does (sufficient tests).
+bool all_in_range(const ArcRange& range, double lo, double hi) {
+    return range.full || (lo >= range.start && hi <= range.end) || hi <= range.end - 360.0;
+}
+bool none_in_range(const ArcRange& range, double lo, double hi) {
+    return !range.full && (hi < range.start || lo > range.end) && lo > range.end - 360.0;
+}
+
+// for_each_in_range on a piece within one half of the row (x < 0 or x >= 0, centre excluded).
+template <class Conic, class Emit>
+void for_each_in_range_of_half(i64 dy, i64 a, i64 b, const AngleRange& angles, const Conic& conic,
+                               Emit& emit) {
+    const ArcRange& range = angles.range;
+    // The angles the half can have: most pieces lie wholly inside or outside the range. Right of
+    // the centre below the row y = 0 an angle a rounding below 360 may come out as 0.
+    bool all = false;
+    bool none = false;
+    double lowest = 0.0; // bounds of the half's angles
+    double highest = 360.0;
+    if (dy == 0) {
+        all = range.contains(a > 0 ? 0.0 : 180.0);
+        none = !all;
+    } else if (dy > 0) {
+        lowest = a >= 0 ? 0.0 : 90.0;
+        highest = lowest + 90.0;
+        all = all_in_range(range, lowest, highest);
+        none = none_in_range(range, lowest, highest);
+    } else if (a < 0) {
+        lowest = 180.0;
+        highest = 270.0;
+        all = all_in_range(range, lowest, highest);
+        none = none_in_range(range, lowest, highest);
+    } else {
+        all = all_in_range(range, 270.0, 360.0) && range.contains(0.0);
+        none = none_in_range(range, 270.0, 360.0) && !range.contains(0.0);
+    }
+    if (all) {
         emit(a, b);
         return;
     }
-    if (dy == 0 && a <= 0 && b >= 0) {
-        for_each_in_range(dy, a, -1, range, angle, emit);
-        emit(0, 0);
-        for_each_in_range(dy, 1, b, range, angle, emit);
+    if (none) {
         return;
     }
+    auto angle = [&](i64 x, i64 y) {
+        return conic.angle(x, y);
+    };
     if (b - a < 4) {
         i64 run_start = a;
         bool inside = false;
@@ -582,26 +772,78 @@ void for_each_in_range(i64 dy, i64 a, i64 b, const ArcRange& range, const Angle&
         return;
     }
     const bool decreasing = dy >= 0;
-    auto interval = [&](double lo, double hi, bool bounded_below) {
+    // Where the boundary ray crosses the row: a guess for the search, which stays exact.
+    auto near = [&](double cot) {
+        const double x = conic.crossing_x(dy, cot);
+        return x >= static_cast<double>(a) && x <= static_cast<double>(b) ? static_cast<i64>(x)
+               : x > 0.0                                                  ? b
+                                                                          : a;
+    };
+    // The pixels with lo <= angle <= hi; a bound the half's angles meet anyway is not searched.
+    auto interval = [&](double lo, double lo_cot, double hi, double hi_cot) {
+        if (hi < lowest || lo > highest) {
+            return;
+        }
+        auto at_least_lo = [&](i64 x) {
+            return angle(x, dy) >= lo;
+        };
+        auto at_most_hi = [&](i64 x) {
+            return angle(x, dy) <= hi;
+        };
         i64 first = a;
         i64 last = b;
         if (decreasing) {
-            first = first_true(a, b, [&](i64 x) { return angle(x, dy) <= hi; });
-            if (bounded_below) {
-                last = first_true(a, b, [&](i64 x) { return !(angle(x, dy) >= lo); }) - 1;
+            if (hi < highest) {
+                first = first_true_near(a, b, near(hi_cot), at_most_hi);
+            }
+            if (lo > lowest) {
+                last =
+                    first_true_near(a, b, near(lo_cot), [&](i64 x) { return !at_least_lo(x); }) - 1;
             }
         } else {
-            if (bounded_below) {
-                first = first_true(a, b, [&](i64 x) { return angle(x, dy) >= lo; });
+            if (lo > lowest) {
+                first = first_true_near(a, b, near(lo_cot), at_least_lo);
             }
-            last = first_true(a, b, [&](i64 x) { return !(angle(x, dy) <= hi); }) - 1;
+            if (hi < highest) {
+                last =
+                    first_true_near(a, b, near(hi_cot), [&](i64 x) { return !at_most_hi(x); }) - 1;
+            }
         }
         if (first <= last) {
             emit(first, last);
         }
     };
-    interval(range.start, range.end, true);
-    interval(0.0, range.end - 360.0, false);
+    interval(range.start, angles.cot_start, range.end, angles.cot_end);
+    interval(-1.0, 0.0, range.end - 360.0, angles.cot_end);
+}
+
+// Calls emit(a', b') for the sub-intervals of [a, b] (offsets in row dy) whose pixel-centre
+// angle lies in the range; the centre pixel belongs to every non-empty range. Along a row the
+// angle is monotonic (non-increasing for dy >= 0, non-decreasing below), so each of the range's
+// two plain intervals [start, end] and [-inf, end - 360] meets the row in one interval, found by
+// a search from where the boundary ray crosses the row.
+template <class Conic, class Emit>
+void for_each_in_range(i64 dy, i64 a, i64 b, const AngleRange& angles, const Conic& conic,
+                       Emit&& emit) {
+    if (a > b) {
+        return;
+    }
+    if (angles.range.full) {
+        emit(a, b);
+        return;
+    }
+    if (dy == 0 && a <= 0 && b >= 0) {
+        for_each_in_range_of_half(dy, a, -1, angles, conic, emit);
+        emit(0, 0);
+        for_each_in_range_of_half(dy, 1, b, angles, conic, emit);
+        return;
+    }
+    if (a < 0 && b >= 0) {
+        for_each_in_range_of_half(dy, a, -1, angles, conic, emit);
+        for_each_in_range_of_half(dy, 0, b, angles, conic, emit);
+        return;
+    }
+    for_each_in_range_of_half(dy, a, b, angles, conic, emit);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -711,17 +953,15 @@ template <class Conic>
 void arc_rows(Canvas& canvas, i64 cx, i64 cy, const Conic& conic, const ArcRange& range,
               Color color) {
     const DeviceBox& clip = canvas.clip();
-    auto angle = [&](i64 x, i64 y) {
-        return conic.angle(x, y);
-    };
+    const AngleRange angles(range);
     for_each_run(conic, clip, cy, [&](const QuadrantRun& run) {
         for_both_rows(run.y, [&](i64 dy) {
             if (cy + dy < clip.y0 || cy + dy > clip.y1) {
                 return;
             }
             for_each_outline_piece(run, [&](i64 a, i64 b) {
-                for_each_in_range(dy, std::max(a, clip.x0 - cx), std::min(b, clip.x1 - cx), range,
-                                  angle, [&](i64 first, i64 last) {
+                for_each_in_range(dy, std::max(a, clip.x0 - cx), std::min(b, clip.x1 - cx), angles,
+                                  conic, [&](i64 first, i64 last) {
                                       span64(canvas, cy + dy, cx + first, cx + last, color);
                                   });
             });
@@ -786,11 +1026,9 @@ ArcCoords wedge(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRan
     if (range.empty() || misses(clip, cx, cy, conic)) {
         return coords;
     }
+    const AngleRange angles(range);
     const RadiusLine first_line{ends.start.first, ends.start.second};
     const RadiusLine last_line{ends.end.first, ends.end.second};
-    auto angle = [&](i64 x, i64 y) {
-        return conic.angle(x, y);
-    };
     const i64 visible_left = i64{clip.x0} - cx;
     const i64 visible_right = i64{clip.x1} - cx;
     for_each_run(conic, clip, cy, [&](const QuadrantRun& run) {
@@ -801,7 +1039,7 @@ ArcCoords wedge(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRan
             }
             Intervals filled;
             for_each_in_range(dy, std::max(-run.right, visible_left),
-                              std::min(run.right, visible_right), range, angle,
+                              std::min(run.right, visible_right), angles, conic,
                               [&](i64 a, i64 b) { filled.add(a, b); });
             if (!outline) {
                 filled.for_each([&](i64 a, i64 b) { span64(canvas, y, cx + a, cx + b, fill); });
@@ -809,8 +1047,8 @@ ArcCoords wedge(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRan
             }
             Intervals edge;
             for_each_outline_piece(run, [&](i64 a, i64 b) {
-                for_each_in_range(dy, std::max(a, visible_left), std::min(b, visible_right), range,
-                                  angle, [&](i64 first, i64 last) { edge.add(first, last); });
+                for_each_in_range(dy, std::max(a, visible_left), std::min(b, visible_right), angles,
+                                  conic, [&](i64 first, i64 last) { edge.add(first, last); });
             });
             for (const RadiusLine& line : {first_line, last_line}) {
                 const QuadrantRun piece = line.row(dy);
@@ -852,16 +1090,14 @@ ArcCoords arc(Canvas& canvas, int cx, int cy, const Conic& conic, const ArcRange
         arc_rows(canvas, cx, cy, conic, range, color);
         return coords;
     }
-    auto angle = [&](i64 x, i64 y) {
-        return conic.angle(x, y);
-    };
+    const AngleRange angles(range);
     thick_ring(clip, cy, outer, inner, [&](i64 dy, i64 a, i64 b) {
         if (cy + dy < clip.y0 || cy + dy > clip.y1) {
             return;
         }
         for_each_in_range(
-            dy, std::max<i64>(a, i64{clip.x0} - cx), std::min<i64>(b, i64{clip.x1} - cx), range,
-            angle,
+            dy, std::max<i64>(a, i64{clip.x0} - cx), std::min<i64>(b, i64{clip.x1} - cx), angles,
+            conic,
             [&](i64 first, i64 last) { span64(canvas, cy + dy, cx + first, cx + last, color); });
     });
     return coords;
@@ -924,8 +1160,12 @@ void stroke_circle(Canvas& canvas, int cx, int cy, int radius, Color color, int 
     if (r > walk_radius_limit) {
         outline_rows(canvas, cx, cy, CircleConic{r}, color);
     } else if (box_inside(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
-        for_each_circle_pixel(cx, cy, static_cast<int>(r),
-                              [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+        if (color.opaque()) {
+            opaque_circle_outline_inside(canvas, cx, cy, static_cast<int>(r), color.argb);
+        } else {
+            for_each_circle_pixel(cx, cy, static_cast<int>(r),
+                                  [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+        }
     } else {
         for_each_circle_pixel(cx, cy, static_cast<int>(r),
                               [&](int x, int y) { canvas.plot(x, y, color); });
@@ -938,10 +1178,16 @@ void fill_circle(Canvas& canvas, int cx, int cy, int radius, const Paint& fill,
         return;
     }
     const i64 r = clamp_radius(radius);
-    if (box_misses(canvas.clip(), i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+    const DeviceBox& clip = canvas.clip();
+    if (box_misses(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
         return;
     }
-    fill_rows(canvas, cx, cy, CircleConic{r}, fill, outline);
+    const CircleConic conic{r};
+    if (conic.walkable() && box_inside(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+        fill_inside(canvas, cx, cy, conic, fill, outline);
+        return;
+    }
+    fill_rows(canvas, cx, cy, conic, fill, outline);
 }
 
 void stroke_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, Color color, int width) {
@@ -965,8 +1211,13 @@ void stroke_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, Color color,
     if (!conic.walkable()) {
         outline_rows(canvas, cx, cy, conic, color);
     } else if (box_inside(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
-        for_each_ellipse_pixel(cx, cy, static_cast<int>(a), static_cast<int>(b),
-                               [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+        if (color.opaque()) {
+            opaque_ellipse_outline_inside(canvas, cx, cy, static_cast<int>(a), static_cast<int>(b),
+                                          color.argb);
+        } else {
+            for_each_ellipse_pixel(cx, cy, static_cast<int>(a), static_cast<int>(b),
+                                   [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
+        }
     } else {
         for_each_ellipse_pixel(cx, cy, static_cast<int>(a), static_cast<int>(b),
                                [&](int x, int y) { canvas.plot(x, y, color); });
@@ -980,10 +1231,16 @@ void fill_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, const Paint& f
     }
     const i64 a = clamp_radius(rx);
     const i64 b = clamp_radius(ry);
-    if (box_misses(canvas.clip(), i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+    const DeviceBox& clip = canvas.clip();
+    if (box_misses(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
         return;
     }
-    fill_rows(canvas, cx, cy, EllipseConic{a, b}, fill, outline);
+    const EllipseConic conic{a, b};
+    if (conic.walkable() && box_inside(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+        fill_inside(canvas, cx, cy, conic, fill, outline);
+        return;
+    }
+    fill_rows(canvas, cx, cy, conic, fill, outline);
 }
 
 ArcCoords stroke_arc(Canvas& canvas, int cx, int cy, int radius, double start_degrees,
