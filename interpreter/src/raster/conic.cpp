@@ -562,41 +562,42 @@ void opaque_ellipse_outline_inside(Canvas& canvas, int cx, int cy, int rx, int r
 }
 
 // A small conic wholly inside the clip box, filled: its rows straight to the canvas spans (whose
-// loop the compiler vectorises), in int, no 64-bit clamping.
+// loop the compiler vectorises), in int, from the top row down, i.e. in memory order (about 10 %
+// faster than the walk's order on W4f).
 template <class Conic>
 void fill_inside(Canvas& canvas, int cx, int cy, const Conic& conic, const Paint& fill,
                  std::optional<Color> outline) {
+    std::array<std::int32_t, walk_radius_limit + 1> lefts;
+    std::array<std::int32_t, walk_radius_limit + 1> rights;
+    auto collect = [&lefts, &rights](const QuadrantRun& run) {
+        lefts[static_cast<std::size_t>(run.y)] = static_cast<std::int32_t>(run.left);
+        rights[static_cast<std::size_t>(run.y)] = static_cast<std::int32_t>(run.right);
+    };
+    conic.walk_runs(collect);
+    const int top = static_cast<int>(conic.top());
     if (!outline && !fill.patterned) {
-        auto row = [&canvas, cx, cy, color = fill.color](const QuadrantRun& run) {
-            const int y = static_cast<int>(run.y);
-            const int right = static_cast<int>(run.right);
-            canvas.span(cy + y, cx - right, cx + right, color);
-            if (y != 0) {
-                canvas.span(cy - y, cx - right, cx + right, color);
-            }
-        };
-        conic.walk_runs(row);
+        const Color color = fill.color;
+        for (int dy = top; dy >= -top; --dy) {
+            const int right = rights[static_cast<std::size_t>(dy < 0 ? -dy : dy)];
+            canvas.span(cy + dy, cx - right, cx + right, color);
+        }
         return;
     }
-    auto row = [&canvas, &fill, cx, cy, outline](const QuadrantRun& run) {
-        const int left = static_cast<int>(run.left);
-        const int right = static_cast<int>(run.right);
-        for_both_rows(run.y, [&](i64 dy) {
-            const int y = cy + static_cast<int>(dy);
-            if (!outline) {
-                canvas.span(y, cx - right, cx + right, fill);
-                return;
-            }
-            if (left == 0) {
-                canvas.span(y, cx - right, cx + right, *outline);
-                return;
-            }
+    for (int dy = top; dy >= -top; --dy) {
+        const std::size_t row = static_cast<std::size_t>(dy < 0 ? -dy : dy);
+        const int left = lefts[row];
+        const int right = rights[row];
+        const int y = cy + dy;
+        if (!outline) {
+            canvas.span(y, cx - right, cx + right, fill);
+        } else if (left == 0) {
+            canvas.span(y, cx - right, cx + right, *outline);
+        } else {
             canvas.span(y, cx - right, cx - left, *outline);
             canvas.span(y, cx - left + 1, cx + left - 1, fill);
             canvas.span(y, cx + left, cx + right, *outline);
-        });
-    };
-    conic.walk_runs(row);
+        }
+    }
 }
 
 template <class Conic>

@@ -50,7 +50,7 @@ struct QuadrantRun {
 // drawn. Non-finite angles give an empty range.
 struct ArcRange {
     double start = 0.0; // in [0, 360)
-    double end = 0.0;   // start + sweep, in [start, start + 360)
+    double end = 0.0;   // start + sweep: in [start, start + 360), start + 360 when full
     bool full = false;
 
     static ArcRange from_degrees(double start_degrees, double end_degrees);
@@ -191,8 +191,10 @@ void walk_ellipse_quadrant_in(int rx, int ry, Visit& visit) {
 
 // The seed's two-region midpoint ellipse, first quadrant: visit(x, y) for each point from (0, ry)
 // to (rx, 0), in that order (y never increases, x never decreases). Region 1 steps x while
-// 2 ry^2 x < 2 rx^2 y (p < 0 keeps y); region 2 steps y down to 0 (p > 0 keeps x). rx = 0 or
-// ry = 0 give the vertical or horizontal half line, both 0 the point; negative: nothing.
+// 2 ry^2 x < 2 rx^2 y (p < 0 keeps y); region 2 steps y down to 0 (p > 0 keeps x). When region
+// 1 reaches row 0 (flat ellipses) the row is completed out to rx, where the seed stops short.
+// rx = 0 or ry = 0 give the vertical or horizontal half line, both 0 the point; negative:
+// nothing.
 template <class Visit>
 void walk_ellipse_quadrant(int rx, int ry, Visit&& visit) {
     if (rx < 0 || ry < 0) {
