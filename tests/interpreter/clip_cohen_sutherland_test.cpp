@@ -2,6 +2,8 @@
 // parametric (Liang-Barsky) clipper over random segments.
 #include "clip/cohen_sutherland.hpp"
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -17,20 +19,7 @@ using df::clip::Segment;
 
 namespace {
 
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-    int range(int lo, int hi) {
-        return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-    }
-};
+using SplitMix64 = df_test::SplitMix64;
 
 // The plain parametric clipper: the segment a + t·(b - a), t in [0, 1], cut by the four
 // half-planes of the rectangle in turn.

@@ -1,6 +1,8 @@
 // Tests of Sutherland-Hodgman polygon clipping (df::clip::clip_polygon and its single-edge step).
 #include "clip/sutherland_hodgman.hpp"
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,19 +23,7 @@ namespace {
 constexpr EdgeOrigin O = EdgeOrigin::Original;
 constexpr EdgeOrigin B = EdgeOrigin::Boundary;
 
-struct Random {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    double uniform(double lo, double hi) {
-        const double unit = static_cast<double>(next() >> 11) / 9007199254740992.0;
-        return lo + (hi - lo) * unit;
-    }
-};
+using Random = df_test::SplitMix64;
 
 double signed_area(const std::vector<Point>& p) {
     double twice = 0.0;

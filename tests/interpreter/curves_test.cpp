@@ -5,6 +5,8 @@
 
 #include <df/transform.hpp>
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,18 +23,7 @@ using df::raster::flatten_hermite;
 
 namespace {
 
-struct Random {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    double uniform(double lo, double hi) {
-        const double unit = static_cast<double>(next() >> 11) / 9007199254740992.0;
-        return lo + (hi - lo) * unit;
-    }
+struct Random : df_test::SplitMix64 {
     Point point(double size) { return {uniform(0, size), uniform(0, size)}; }
 };
 

@@ -2,6 +2,8 @@
 #include "raster/fill_patterns.hpp"
 #include "raster/scanline_fill.hpp"
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -21,18 +23,7 @@ namespace {
 constexpr Color ink{0xFFFFFFFFu};
 constexpr Color paper{0xFF000000u};
 
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15u);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-        return z ^ (z >> 31);
-    }
-    int range(int lo, int hi) {
-        return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-    }
-};
+using SplitMix64 = df_test::SplitMix64;
 
 std::string art(const Framebuffer& fb) {
     std::string text;

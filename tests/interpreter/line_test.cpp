@@ -5,6 +5,8 @@
 
 #include <df/framebuffer.hpp>
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -31,20 +33,7 @@ namespace {
 constexpr Color black = df::colors::black;
 constexpr Color white = df::colors::white;
 
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    int range(int lo, int hi) {
-        return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-    }
-    double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-};
+using SplitMix64 = df_test::SplitMix64;
 
 using Pixel = std::pair<int, int>;
 using Pixels = std::vector<Pixel>;

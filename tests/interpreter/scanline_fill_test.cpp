@@ -2,6 +2,8 @@
 // meshes that must tile exactly, huge coordinates on a guarded buffer.
 #include "raster/scanline_fill.hpp"
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -26,20 +28,7 @@ namespace {
 constexpr Color ink{0xFFFFFFFFu};
 constexpr Color paper{0xFF000000u};
 
-struct SplitMix64 {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15u);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
-        return z ^ (z >> 31);
-    }
-    int range(int lo, int hi) {
-        return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-    }
-    double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-};
+using SplitMix64 = df_test::SplitMix64;
 
 using Contour = std::vector<Point>;
 using Contours = std::vector<Contour>;

@@ -1,6 +1,8 @@
 // Tests of the window-to-viewport transformation (df::window_to_viewport).
 #include <df/viewing.hpp>
 
+#include "splitmix64.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,19 +11,7 @@
 
 namespace {
 
-struct Random {
-    std::uint64_t state;
-    std::uint64_t next() {
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31);
-    }
-    double uniform(double lo, double hi) {
-        const double unit = static_cast<double>(next() >> 11) / 9007199254740992.0;
-        return lo + (hi - lo) * unit;
-    }
-};
+using Random = df_test::SplitMix64;
 
 } // namespace
 
