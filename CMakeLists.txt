@@ -1,4 +1,5 @@
-# The segmented display-file graphics system: libraries displayfile and interpreter, tools, tests.
+# The segmented display-file graphics system: libraries displayfile, interpreter and script, tools,
+# tests.
 cmake_minimum_required(VERSION 3.25)
 project(displayfile VERSION 0.1.0 DESCRIPTION "Segmented display-file graphics system" LANGUAGES CXX)
 
@@ -23,6 +24,7 @@ find_package(PNG REQUIRED)
 
 add_subdirectory(displayfile)
 add_subdirectory(interpreter)
+add_subdirectory(script)
 
 if(DF_BUILD_TESTS)
   enable_testing()

@@ -24,3 +24,4 @@ add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displ
 target_link_libraries(doc_example_displayfile PRIVATE df::displayfile)
 df_set_warnings(doc_example_displayfile)
 add_test(NAME "docs: the displayfile usage example runs" COMMAND doc_example_displayfile)
+add_unit_test(script_tests script df::script)
