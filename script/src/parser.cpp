@@ -145,6 +145,9 @@ struct Token {
 struct LexedLine {
     std::vector<Token> tokens;
     int end_column = 1; // the column just after the last token
+    // The first word of a comment on the line, and its column, for "found the comment '#12345'".
+    std::string comment_word;
+    int comment_column = 0;
 };
 
 bool is_blank(char c) {
@@ -190,6 +193,12 @@ public:
             const char c = line_[i_];
             // A '#' that starts a token begins a comment, except a color after the command.
             if (c == '#' && !(!out.tokens.empty() && is_color_literal(line_, i_))) {
+                std::size_t end = i_;
+                while (end < line_.size() && !is_blank(line_[end])) {
+                    ++end;
+                }
+                out.comment_word = std::string(line_.substr(i_, end - i_));
+                out.comment_column = column_;
                 break;
             }
             if (c == '"') {
@@ -438,7 +447,8 @@ constexpr std::array<std::string_view, 5> reflect_words{"x", "y", "origin", "dia
 class Operands {
 public:
     Operands(const LexedLine& line, std::string_view command)
-        : tokens_(line.tokens), end_column_(line.end_column), command_(command) {}
+        : tokens_(line.tokens), end_column_(line.end_column), command_(command),
+          comment_word_(line.comment_word), comment_column_(line.comment_column) {}
 
     bool at_end() const { return next_ >= tokens_.size(); }
     int column() const { return at_end() ? end_column_ : tokens_[next_].column; }
@@ -556,6 +566,14 @@ public:
 
     Color color() {
         const std::string_view w = word();
+        if (at_end() && comment_word_.size() > 1 && hex_value(comment_word_[1])) {
+            // "#12345": not a color, so the lexer took it for a comment.
+            throw ParseFailure{comment_column_,
+                               fmt::format("expected a color, found the comment '{}' (a color "
+                                           "is #rrggbb or #rrggbbaa; any other '#' starts a "
+                                           "comment)",
+                                           comment_word_)};
+        }
         if (w.empty()) {
             expected("a color");
         }
@@ -713,6 +731,8 @@ private:
     std::size_t next_ = 1; // token 0 is the command word
     int end_column_;
     std::string_view command_;
+    std::string_view comment_word_;
+    int comment_column_;
 };
 
 std::optional<CommandKind> find_command(std::string_view word) {
