@@ -1,0 +1,161 @@
+// Atomic saving: a failure injected at each step (create, write, sync, close, rename) leaves the
+// old file as it was and no temporary behind; success replaces the file.
+#include "script_checks.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+enum class Step { None, Create, Write, Sync, Close, Rename, SyncDirectory };
+
+// The POSIX steps, with one of them failing (EIO) and a record of what was called.
+class FailingFileSystem final : public df::FileSystem {
+public:
+    explicit FailingFileSystem(Step failing) : failing_(failing) {}
+    std::vector<std::string> calls;
+
+    int create_new(const std::string& path) override {
+        step(Step::Create, "create");
+        return real().create_new(path);
+    }
+    void write(int descriptor, std::string_view data) override {
+        step(Step::Write, "write");
+        // A failed write may have written part of the data first.
+        real().write(descriptor, data.substr(0, data.size() / 2));
+        real().write(descriptor, data.substr(data.size() / 2));
+    }
+    void sync(int descriptor) override {
+        step(Step::Sync, "sync");
+        real().sync(descriptor);
+    }
+    void close(int descriptor) override {
+        if (failing_ == Step::Close) {
+            real().close(descriptor); // the descriptor is gone even when close reports an error
+        }
+        step(Step::Close, "close");
+        real().close(descriptor);
+    }
+    void rename(const std::string& from, const std::string& to) override {
+        step(Step::Rename, "rename");
+        real().rename(from, to);
+    }
+    void remove(const std::string& path) override {
+        calls.push_back("remove");
+        real().remove(path);
+    }
+    void sync_directory(const std::string& directory) override {
+        step(Step::SyncDirectory, "sync_directory");
+        real().sync_directory(directory);
+    }
+
+private:
+    static df::FileSystem& real() { return df::posix_file_system(); }
+    void step(Step s, const char* name) {
+        calls.push_back(name);
+        if (s == failing_) {
+            throw std::system_error(EIO, std::generic_category(), name);
+        }
+    }
+    Step failing_;
+};
+
+struct TemporaryFolder {
+    fs::path path;
+    TemporaryFolder() {
+        std::string pattern = (fs::temp_directory_path() / "dfscript-XXXXXX").string();
+        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+        path = pattern;
+    }
+    ~TemporaryFolder() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+    std::vector<std::string> names() const {
+        std::vector<std::string> out;
+        for (const auto& entry : fs::directory_iterator(path)) {
+            out.push_back(entry.path().filename().string());
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+};
+
+std::string read(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+} // namespace
+
+TEST_CASE("An atomic save replaces the file and leaves no temporary") {
+    TemporaryFolder folder;
+    const fs::path target = folder.path / "scene.dfs";
+    write(target, "old");
+    FailingFileSystem file_system(Step::None);
+    df::write_file_atomically(target.string(), "new contents", file_system);
+    CHECK(read(target) == "new contents");
+    CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
+    CHECK(file_system.calls ==
+          std::vector<std::string>{"create", "write", "sync", "close", "rename", "sync_directory"});
+    // A file that did not exist is created.
+    df::write_file_atomically((folder.path / "fresh.dfs").string(), "x");
+    CHECK(read(folder.path / "fresh.dfs") == "x");
+}
+
+TEST_CASE("A failure at any step before the rename leaves the old file and no temporary") {
+    for (Step failing : {Step::Create, Step::Write, Step::Sync, Step::Close, Step::Rename}) {
+        CAPTURE(static_cast<int>(failing));
+        TemporaryFolder folder;
+        const fs::path target = folder.path / "scene.dfs";
+        write(target, "old contents");
+        FailingFileSystem file_system(failing);
+        CHECK_THROWS_AS(df::write_file_atomically(target.string(), "new", file_system),
+                        std::system_error);
+        CHECK(read(target) == "old contents");
+        CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
+        if (failing != Step::Create) {
+            CHECK(file_system.calls.back() == "remove");
+        }
+    }
+}
+
+TEST_CASE("A failed sync of the folder is reported with the new file in place") {
+    TemporaryFolder folder;
+    const fs::path target = folder.path / "scene.dfs";
+    write(target, "old");
+    FailingFileSystem file_system(Step::SyncDirectory);
+    CHECK_THROWS_AS(df::write_file_atomically(target.string(), "new", file_system),
+                    std::system_error);
+    CHECK(read(target) == "new");
+    CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
+}
+
+TEST_CASE("save_scene_file writes a script that loads back the same display file") {
+    TemporaryFolder folder;
+    const fs::path target = folder.path / "saved.dfs";
+    const df::Scene scene = df_test::load_body("size 64 48\ncreate 2\ncircle 10 10 4\nclose\n");
+    df::save_scene_file(target.string(), scene.file, scene.view);
+    const df::Scene loaded = df::load_scene_file(target.string());
+    CHECK(loaded.file == scene.file);
+    CHECK(loaded.view == scene.view);
+}
+
+TEST_CASE("A save into a folder that does not exist fails and creates nothing") {
+    CHECK_THROWS_AS(df::write_file_atomically("/nonexistent-folder-dfs/x.dfs", "x"),
+                    std::system_error);
+}
