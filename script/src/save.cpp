@@ -208,8 +208,10 @@ std::string save_scene(const Scene& scene) {
     if (scene.fps != 30.0) {
         animation += fmt::format("fps {}\n", format_number(scene.fps));
     }
-    if (scene.duration_set) {
-        animation += fmt::format("duration {}\n", format_number(*scene.duration_set));
+    // The duration of a frame sequence with keyframes is its frames' too; without the frames
+    // it is written out so that the final state is the same.
+    if (scene.duration_set || (!scene.frames.empty() && !scene.timeline.empty())) {
+        animation += fmt::format("duration {}\n", format_number(scene.duration()));
     }
     Ease ease = Ease::Linear;
     for (const auto& [name, track] : scene.timeline.transform_tracks()) {
