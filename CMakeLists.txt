@@ -43,4 +43,5 @@ if(DF_BUILD_BENCH)
 endif()
 
 add_subdirectory(tools)
+add_subdirectory(examples)
 add_subdirectory(packaging)
