@@ -26,3 +26,8 @@ if(DF_HAVE_RENDER)
 else()
   message(STATUS "df::render is not defined yet: dfrender is compiled but not linked")
 endif()
+# The script tests run the built tool end to end.
+if(TARGET dfrender AND TARGET script_tests)
+  target_compile_definitions(script_tests PRIVATE DF_DFRENDER="$<TARGET_FILE:dfrender>")
+  add_dependencies(script_tests dfrender)
+endif()
