@@ -85,3 +85,30 @@ TEST_CASE("The Koch snowflake has 768 edges and the Hilbert curve 1024 points") 
     REQUIRE(polyline);
     CHECK(polyline->points.count == 2 * 1024);
 }
+
+TEST_CASE("Every whole script in the docs loads; the tutorial's broken one fails as it says") {
+    for (const char* page : {"docs/dfs.md", "docs/tutorial.md"}) {
+        const std::string text = read(fs::path(DF_SOURCE_DIR) / page);
+        int scripts = 0;
+        for (std::size_t at = text.find("```dfs\n"); at != std::string::npos;
+             at = text.find("```dfs\n", at + 1)) {
+            const std::size_t begin = at + 7;
+            const std::string script = text.substr(begin, text.find("```", begin) - begin);
+            if (!script.starts_with("dfs 1\n")) {
+                continue;
+            }
+            CAPTURE(page, script);
+            std::vector<df::Diagnostic> diagnostics;
+            CHECK(df::try_load_scene(script, page, diagnostics));
+            for (const df::Diagnostic& d : diagnostics) {
+                UNSCOPED_INFO(d.text());
+            }
+            ++scripts;
+        }
+        CHECK(scripts >= 4);
+    }
+    CHECK(df_test::errors_of("dfs 1\ncreate 1\npolygn 50 20 250 20 150 230\nclose 1\n") ==
+          std::vector<std::string>{
+              "test.dfs:3:1: error: unknown command 'polygn'; did you mean 'polygon'?",
+              "test.dfs:4:7: error: unexpected '1' at the end of the close command"});
+}
