@@ -28,6 +28,7 @@ else()
 endif()
 # The script tests run the built tool end to end.
 if(TARGET dfrender AND TARGET script_tests)
-  target_compile_definitions(script_tests PRIVATE DF_DFRENDER="$<TARGET_FILE:dfrender>")
+  target_compile_definitions(script_tests PRIVATE DF_DFRENDER="$<TARGET_FILE:dfrender>"
+                                                  DF_HAVE_RENDER=1)
   add_dependencies(script_tests dfrender)
 endif()

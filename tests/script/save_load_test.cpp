@@ -153,3 +153,27 @@ TEST_CASE("save_scene of a Scene keeps fps, duration and the keyframes") {
     CHECK(loaded.duration_set == 4.0);
     CHECK(df::save_scene(loaded) == saved);
 }
+
+#ifdef DF_HAVE_RENDER
+#include <df/interpreter.hpp>
+
+TEST_CASE("Round trip: the saved scene renders the same pixels, for 100 random display files") {
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+        CAPTURE(seed);
+        df_test::Random r(seed * 7919);
+        const df::DisplayFile file = df_test::random_display_file(r, r.between(0, 40));
+        df::View view = df_test::random_view(r);
+        view.width = r.between(1, 160); // small frames keep the test quick
+        view.height = r.between(1, 120);
+        if (r.chance(0.5)) {
+            view.window.reset(); // mostly pixels, so that something is drawn
+        }
+        const df::Scene loaded = df_test::load(df::save_scene(file, view));
+        df::Framebuffer expected;
+        df::Framebuffer actual;
+        df::render(file, view, expected);
+        df::render(loaded.file, loaded.view, actual);
+        REQUIRE(actual == expected);
+    }
+}
+#endif
