@@ -85,7 +85,7 @@ TEST_CASE("Segment operations: create, close, delete, rename, newframe") {
 TEST_CASE("Segment attributes: visible, highlight, priority, detectable") {
     const df::Scene scene = load_body("create 5\nclose\nvisible 5 off\nhighlight 5 on\n"
                                       "priority 5 0.75\ndetectable 5 on\n");
-    const df::SegmentAttributes& a = scene.file.segment(5)->attributes;
+    const df::SegmentAttributes a = scene.file.segment(5)->attributes;
     CHECK(a.visibility == df::Visibility::Invisible);
     CHECK(a.highlighting == df::Highlighting::On);
     CHECK(a.priority == 0.75);

@@ -15,8 +15,6 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#ifdef DF_DFRENDER
-
 namespace fs = std::filesystem;
 
 namespace {
@@ -245,5 +243,3 @@ TEST_CASE("dfrender: a frame sequence writes one file per frame command") {
     CHECK(!(df::read_png((folder / "f0.png").string()) ==
             df::read_png((folder / "f1.png").string())));
 }
-
-#endif
