@@ -992,7 +992,11 @@ std::string_view nearest_word(std::string_view word, std::span<const std::string
     std::size_t best_distance = allowed + 1;
     for (std::string_view candidate : candidates) {
         const std::size_t d = edit_distance(word, candidate);
-        if (d < best_distance && d < candidate.size()) {
+        // On a tie, a candidate the word begins ("of" for "off") is the likelier typo.
+        const bool better =
+            d < best_distance || (d == best_distance && !best.empty() &&
+                                  candidate.starts_with(word) && !best.starts_with(word));
+        if (better && d < candidate.size()) {
             best = candidate;
             best_distance = d;
         }

@@ -98,7 +98,7 @@ TEST_CASE("Words: colors, on/off, styles, algorithms, directions, markers, ease"
     CHECK(body_errors("create 1\nclose\nvisible 1 yes\n") ==
           Errors{"test.dfs:4:11: error: expected 'on' or 'off', found 'yes'"});
     CHECK(body_errors("clip of\n") ==
-          Errors{"test.dfs:2:6: error: expected 'on' or 'off', found 'of'; did you mean 'on'?"});
+          Errors{"test.dfs:2:6: error: expected 'on' or 'off', found 'of'; did you mean 'off'?"});
     CHECK(body_errors("linestyle dashd\n") ==
           Errors{"test.dfs:2:11: error: expected a line style (solid, dotted, dashed, center, "
                  "pattern HEX16), found 'dashd'; did you mean 'dashed'?"});
