@@ -155,16 +155,6 @@ TEST_CASE("save_scene of a Scene keeps fps, duration and the keyframes") {
     CHECK(df::save_scene(loaded) == saved);
 }
 
-namespace {
-
-bool viewport_meets_frame(const df::View& view) {
-    const df::Box& v = *view.viewport;
-    return v.xmin < v.xmax && v.ymin < v.ymax && v.xmax > 0 && v.ymax > 0 && v.xmin < view.width &&
-           v.ymin < view.height;
-}
-
-} // namespace
-
 TEST_CASE("Round trip: the saved scene renders the same pixels, for 100 random display files") {
     for (std::uint64_t seed = 1; seed <= 100; ++seed) {
         CAPTURE(seed);
@@ -176,10 +166,6 @@ TEST_CASE("Round trip: the saved scene renders the same pixels, for 100 random d
         if (r.chance(0.5)) {
             view.window.reset(); // mostly pixels, so that something is drawn
         }
-        if (view.viewport && !viewport_meets_frame(view)) {
-            // The interpreter throws for translucent lines there: see the [!mayfail] test below.
-            view.viewport.reset();
-        }
         const df::Scene loaded = df_test::load(df::save_scene(file, view));
         df::Framebuffer expected;
         df::Framebuffer actual;
@@ -190,10 +176,8 @@ TEST_CASE("Round trip: the saved scene renders the same pixels, for 100 random d
 }
 
 // Found by the round-trip property (seeds 46 and 821): a translucent polyline or rect whose
-// clip box is empty (a viewport outside the frame, or flipped) makes render throw
-// std::length_error from the line rasterizer's MaskWriter (an empty DeviceBox gives a negative
-// column count). render must never throw; remove [!mayfail] when the interpreter is fixed.
-TEST_CASE("render does not throw for translucent lines outside the frame", "[!mayfail]") {
+// clip box is empty (a viewport outside the frame, or flipped) made render throw.
+TEST_CASE("render does not throw for translucent lines outside the frame") {
     for (const char* script : {"dfs 1\nsize 35 50\nviewport 115 51 0 507\ncolor #22effa68\n"
                                "polyline -45 57 829 0 0 748\n",
                                "dfs 1\nsize 19 105\nviewport 165 0 659 135\ncolor #c7841883\n"
