@@ -18,6 +18,7 @@ endfunction()
 
 add_unit_test(displayfile_tests displayfile df::displayfile)
 add_unit_test(interpreter_tests interpreter df::interpreter PNG::PNG)
+add_unit_test(script_tests script df::script)
 
 # The usage example in docs/displayfile.md is compiled and run as a test.
 add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displayfile_example.cpp)
