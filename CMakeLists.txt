@@ -23,6 +23,9 @@ find_package(PNG REQUIRED)
 
 add_subdirectory(displayfile)
 add_subdirectory(interpreter)
+if(DF_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
 
 if(DF_BUILD_TESTS)
   enable_testing()
@@ -38,6 +41,10 @@ if(DF_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
+endif()
+
+if(DF_BUILD_VIEWER)
+  add_subdirectory(examples) # after enable_testing(): each example runs headless as a test
 endif()
 
 add_subdirectory(tools)

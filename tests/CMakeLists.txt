@@ -24,3 +24,29 @@ add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displ
 target_link_libraries(doc_example_displayfile PRIVATE df::displayfile)
 df_set_warnings(doc_example_displayfile)
 add_test(NAME "docs: the displayfile usage example runs" COMMAND doc_example_displayfile)
+
+if(DF_BUILD_VIEWER)
+  add_unit_test(viewer_tests viewer df::viewer)
+  target_include_directories(viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+
+  add_test(NAME "viewer: dfview without a display names the headless command and fails"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_test.sh $<TARGET_FILE:dfview>)
+  add_test(NAME "viewer: dfview --headless writes the demo's frames"
+           COMMAND dfview --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/dfview_headless)
+
+  # The real window under Xvfb, compared with a screenshot taken from the X server.
+  find_package(X11)
+  if(X11_FOUND)
+    add_executable(x11_window_shot viewer/tools/x11_window_shot.cpp)
+    target_link_libraries(x11_window_shot PRIVATE df::interpreter X11::X11 fmt::fmt)
+    df_set_warnings(x11_window_shot)
+    add_test(NAME "viewer: the real window under Xvfb shows the headless frame"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/xvfb_window_test.sh
+                     $<TARGET_FILE:dfview> $<TARGET_FILE:x11_window_shot>
+                     ${CMAKE_CURRENT_BINARY_DIR}/xvfb_window_test)
+    set_tests_properties("viewer: the real window under Xvfb shows the headless frame"
+                         PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  else()
+    message(STATUS "Xlib not found: the viewer's real-window test is not built")
+  endif()
+endif()
