@@ -44,7 +44,7 @@ if(DF_BUILD_BENCH)
 endif()
 
 if(DF_BUILD_VIEWER)
-  add_subdirectory(examples) # after enable_testing(): each example runs headless as a test
+  add_subdirectory(examples/programs) # after enable_testing(): each runs headless as a test
 endif()
 
 add_subdirectory(tools)

@@ -40,6 +40,17 @@ if(DF_BUILD_VIEWER)
   add_test(NAME "viewer: dfview --headless writes the demo's frames"
            COMMAND dfview --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/dfview_headless)
 
+  # The complete program in docs/viewer.md is compiled, run headless, and shown as it is.
+  add_executable(doc_example_viewer ${PROJECT_SOURCE_DIR}/docs/examples/viewer_example.cpp)
+  target_link_libraries(doc_example_viewer PRIVATE df::viewer)
+  df_set_warnings(doc_example_viewer)
+  add_test(NAME "docs: the viewer example runs headless"
+           COMMAND doc_example_viewer --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/doc_example_viewer)
+  add_test(NAME "docs: viewer.md shows docs/examples/viewer_example.cpp as it is"
+           COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/viewer.md
+                   -DPROGRAM=${PROJECT_SOURCE_DIR}/docs/examples/viewer_example.cpp
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/doc_matches_program.cmake)
+
   # The real window under Xvfb, compared with a screenshot taken from the X server.
   find_package(X11)
   if(X11_FOUND)

@@ -1,9 +1,9 @@
-# examples: the seeds' animation exercises and interactive demos, each a small program on the
-# public API (df::viewer). Each one runs headless for a few frames as a test.
+# examples/programs: the seeds' animation exercises and interactive demos, each a small program on
+# the public API (df::viewer). Each one runs headless for a few frames as a test.
 set(DF_EXAMPLES
   rain_walk
   sunrise_sunset
-  bouncing_ball
+  squash_and_stretch
   clock
   transform_playground
   cohen_sutherland

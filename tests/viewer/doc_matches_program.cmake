@@ -1,0 +1,15 @@
+# Checks that the first ```cpp block of DOC is the file PROGRAM, character for character, so
+# that the program the documentation shows is the one the build compiles and runs.
+file(READ ${DOC} doc)
+file(READ ${PROGRAM} program)
+string(FIND "${doc}" "```cpp\n" start)
+if(start EQUAL -1)
+  message(FATAL_ERROR "${DOC} has no ```cpp block")
+endif()
+math(EXPR start "${start} + 7")
+string(SUBSTRING "${doc}" ${start} -1 rest)
+string(FIND "${rest}" "```" end)
+string(SUBSTRING "${rest}" 0 ${end} shown)
+if(NOT shown STREQUAL program)
+  message(FATAL_ERROR "the program in ${DOC} differs from ${PROGRAM}: copy the file into the doc")
+endif()
