@@ -20,6 +20,12 @@ target_include_directories(dfviewer
 target_compile_features(dfviewer PUBLIC cxx_std_20)
 target_link_libraries(dfviewer PUBLIC df::interpreter PRIVATE SDL2::SDL2 CLI11::CLI11 fmt::fmt)
 df_set_warnings(dfviewer)
+# .dfs scenes, when the script library is part of the build (viewer/ comes after script/).
+if(TARGET dfscript)
+  target_sources(dfviewer PRIVATE src/scene.cpp)
+  target_link_libraries(dfviewer PUBLIC df::script)
+  target_compile_definitions(dfviewer PUBLIC DF_VIEWER_HAS_SCENES=1)
+endif()
 
 add_executable(dfview dfview.cpp)
 target_include_directories(dfview PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,6 +3,9 @@
 
 #include <df/viewer/demo.hpp>
 #include <df/viewer/run.hpp>
+#ifdef DF_VIEWER_HAS_SCENES
+#include <df/viewer/scene.hpp>
+#endif
 
 #include <fmt/core.h>
 
@@ -27,9 +30,23 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& error) {
         return app.exit(error);
     }
-    if (!scene.empty()) {
-        fmt::print(stderr, "{}: cannot load {}: this build has no .dfs loader yet\n", name, scene);
+    if (scene.empty()) {
+        return run(std::move(demo), flags.to_options(name));
+    }
+#ifdef DF_VIEWER_HAS_SCENES
+    try {
+        Animation animation = animation_from_scene(df::load_scene_file(scene), "dfview: " + scene);
+        return run(std::move(animation), flags.to_options(name));
+    } catch (const df::ScriptError& error) {
+        std::string text = error.what();
+        if (!text.empty() && text.back() != '\n') {
+            text += '\n';
+        }
+        fmt::print(stderr, "{}", text);
         return 1;
     }
-    return run(std::move(demo), flags.to_options(name));
+#else
+    fmt::print(stderr, "{}: cannot load {}: this build has no .dfs loader\n", name, scene);
+    return 1;
+#endif
 }

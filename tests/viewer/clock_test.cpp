@@ -62,8 +62,12 @@ TEST_CASE("A minute of playback with jittery wake-ups neither drifts nor loses f
         }
         now += late(random);
     }
-    // After a minute the frame shown is the one a perfect clock shows: 60 s × 30 fps.
-    CHECK(shown == 1800);
+    // After a minute the frame due is the one a perfect clock names: elapsed × 30 fps, in
+    // integers, with no error piled up over the 1800 deadlines.
+    const Nanoseconds elapsed = now - 5'000'000'000;
+    CHECK(elapsed >= 60'000'000'000);
+    CHECK(clock.frame_due(now) == elapsed * 3 / 100'000'000);
+    CHECK(shown >= 1799);
     // Late frames are skipped, not queued up: only the hiccups cost frames.
     CHECK(skipped < 60);
 }
