@@ -20,3 +20,6 @@ foreach(example IN LISTS DF_EXAMPLES)
              COMMAND ${example} --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/frames/${example})
   endif()
 endforeach()
+# The Cohen-Sutherland demo shows the interpreter's own region codes and clipping (an internal
+# header of interpreter/src).
+target_include_directories(cohen_sutherland PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src)

@@ -1,9 +1,10 @@
 // The Cohen-Sutherland line clipping demo: a clip window you can drag (and resize with + and
 // -), lines drawn whole in grey and clipped in green, and each end point's 4-bit region code
-// (top, bottom, right, left: 1001 is above and to the left) written beside it. The clipping
-// follows the seed's steps: codes for both ends; accept when both are 0000; reject when their
-// AND is not 0000; else move an outside end to the window edge its code names, and repeat.
+// (top, bottom, right, left: 1001 is above and to the left) written beside it. The codes and
+// the clipping are the interpreter's own (clip/cohen_sutherland.hpp, the seed's steps).
 #include <df/viewer.hpp>
+
+#include "clip/cohen_sutherland.hpp"
 
 #include <array>
 #include <memory>
@@ -19,66 +20,20 @@ using df::viewer::InputEvent;
 
 enum : df::SegmentName { whole_lines = 1, clip_window = 2, clipped_lines = 3, codes = 4 };
 
-constexpr unsigned left_bit = 1;
-constexpr unsigned right_bit = 2;
-constexpr unsigned bottom_bit = 4;
-constexpr unsigned top_bit = 8;
+using df::clip::region_code;
+namespace region = df::clip::region;
 
-struct Window {
-    double xmin, ymin, xmax, ymax;
-};
-
-unsigned region_code(Point p, const Window& w) {
-    unsigned code = 0;
-    if (p.x < w.xmin) {
-        code |= left_bit;
-    } else if (p.x > w.xmax) {
-        code |= right_bit;
-    }
-    if (p.y < w.ymin) {
-        code |= bottom_bit;
-    } else if (p.y > w.ymax) {
-        code |= top_bit;
-    }
-    return code;
-}
-
-std::string code_text(unsigned code) {
+std::string code_text(df::clip::RegionCode code) {
     std::string text;
-    for (unsigned bit : {top_bit, bottom_bit, right_bit, left_bit}) {
+    for (df::clip::RegionCode bit : {region::top, region::bottom, region::right, region::left}) {
         text += (code & bit) ? '1' : '0';
     }
     return text;
 }
 
-std::optional<std::pair<Point, Point>> clip(Point a, Point b, const Window& w) {
-    unsigned code_a = region_code(a, w);
-    unsigned code_b = region_code(b, w);
-    for (int round = 0; round < 8; ++round) { // each round moves an end onto an edge: 4 suffice
-        if ((code_a | code_b) == 0) {
-            return std::pair{a, b};
-        }
-        if ((code_a & code_b) != 0) {
-            return std::nullopt;
-        }
-        const unsigned out = code_a != 0 ? code_a : code_b;
-        Point p;
-        if (out & top_bit) {
-            p = {a.x + (b.x - a.x) * (w.ymax - a.y) / (b.y - a.y), w.ymax};
-        } else if (out & bottom_bit) {
-            p = {a.x + (b.x - a.x) * (w.ymin - a.y) / (b.y - a.y), w.ymin};
-        } else if (out & right_bit) {
-            p = {w.xmax, a.y + (b.y - a.y) * (w.xmax - a.x) / (b.x - a.x)};
-        } else {
-            p = {w.xmin, a.y + (b.y - a.y) * (w.xmin - a.x) / (b.x - a.x)};
-        }
-        if (out == code_a) {
-            a = p;
-            code_a = region_code(a, w);
-        } else {
-            b = p;
-            code_b = region_code(b, w);
-        }
+std::optional<std::pair<Point, Point>> clip(Point a, Point b, const df::clip::Rect& w) {
+    if (const auto inside = df::clip::cohen_sutherland({a, b}, w)) {
+        return std::pair{inside->a, inside->b};
     }
     return std::nullopt;
 }
@@ -96,7 +51,7 @@ constexpr std::array<std::pair<Point, Point>, 9> lines{{
 }};
 
 struct State {
-    Window window{250, 180, 550, 420};
+    df::clip::Rect window{250, 180, 550, 420};
     std::optional<Point> grabbed; // where the drag started, relative to the window's corner
 };
 
@@ -107,7 +62,7 @@ void rebuild(df::DisplayFile& file, const State& state) {
             file.delete_segment(name);
         }
     }
-    const Window& w = state.window;
+    const df::clip::Rect& w = state.window;
     file.create_segment(clip_window);
     file.set_color(df::colors::yellow);
     file.set_line_width(2);
@@ -153,13 +108,13 @@ void build(df::DisplayFile& file, const State& state) {
     rebuild(file, state);
 }
 
-bool inside(Point p, const Window& w) {
+bool inside(Point p, const df::clip::Rect& w) {
     return p.x >= w.xmin && p.x <= w.xmax && p.y >= w.ymin && p.y <= w.ymax;
 }
 
 EventResult on_event(State& state, const InputEvent& event, EventContext& context) {
     using Type = InputEvent::Type;
-    Window& w = state.window;
+    df::clip::Rect& w = state.window;
     if (event.is_character('+') || event.is_character('-')) {
         const double grow = event.is_character('+') ? 20 : -20;
         if (w.xmax - w.xmin + 2 * grow >= 40 && w.ymax - w.ymin + 2 * grow >= 40) {
