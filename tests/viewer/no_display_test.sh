@@ -2,8 +2,8 @@
 # Without a display dfview prints one line naming the headless command and exits non-zero.
 #   no_display_test.sh DFVIEW
 set -uo pipefail
-# Only the X11 and Wayland drivers, and neither has a server: no display, whatever machine.
-output=$(env -u DISPLAY -u WAYLAND_DISPLAY SDL_VIDEODRIVER=x11,wayland "$1" 2>&1)
+# No display server named, no driver asked for: what a CI runner or an ssh session has.
+output=$(env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$1" 2>&1)
 status=$?
 echo "exit status $status: $output"
 [ "$status" -ne 0 ] || { echo "FAIL: dfview exited 0 without a display"; exit 1; }

@@ -7,8 +7,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 
 namespace df::viewer {
@@ -359,6 +362,12 @@ int Shell::run() {
 } // namespace
 
 int run_window(Controller& controller, const RunOptions& options) {
+    // With no display server named and no driver asked for, say so at once: trying the drivers
+    // would only add the Wayland client's own complaint to our one line.
+    if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr &&
+        std::getenv("SDL_VIDEODRIVER") == nullptr) {
+        return no_display(options, "DISPLAY and WAYLAND_DISPLAY are not set");
+    }
     if (SDL_Init(0) != 0) {
         return no_display(options, SDL_GetError());
     }
