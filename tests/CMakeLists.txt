@@ -45,7 +45,7 @@ if(DF_BUILD_VIEWER)
   target_link_libraries(doc_example_viewer PRIVATE df::viewer)
   df_set_warnings(doc_example_viewer)
   add_test(NAME "docs: the viewer example runs headless"
-           COMMAND doc_example_viewer --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/doc_example_viewer)
+           COMMAND doc_example_viewer --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/doc_example_viewer_frames)
   add_test(NAME "docs: viewer.md shows docs/examples/viewer_example.cpp as it is"
            COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/viewer.md
                    -DPROGRAM=${PROJECT_SOURCE_DIR}/docs/examples/viewer_example.cpp

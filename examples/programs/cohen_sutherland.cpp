@@ -85,7 +85,9 @@ void rebuild(df::DisplayFile& file, const State& state) {
     for (const auto& [a, b] : lines) {
         for (Point p : {a, b}) {
             file.mark(p);
-            file.text({p.x + 6, p.y + 14}, code_text(region_code(p, w)));
+            // Labels right of their point, or left of it near the right edge.
+            const double x = p.x > 740 ? p.x - 38 : p.x + 6;
+            file.text({x, p.y + 14}, code_text(region_code(p, w)));
         }
     }
     file.close_segment();

@@ -33,8 +33,9 @@ enum : df::SegmentName {
     spare = 9
 };
 
+// He enters on the left and leaves on the right once a loop; at t = 0 he is on his way.
 double man_x(double t) {
-    return -60 + walk_speed * t;
+    return -60 + walk_speed * df::viewer::looped(t + 3, loop_seconds);
 }
 
 void build(df::DisplayFile& file) {
@@ -83,7 +84,6 @@ void build(df::DisplayFile& file) {
     file.arc({24, hip.y + 55}, 6, 180, 360);
     file.close_segment();
 
-    file.set_priority(rain, 0.2);
     file.set_priority(left_leg, 0.4);
     file.set_priority(body, 0.5);
     file.set_priority(right_leg, 0.6);

@@ -20,7 +20,7 @@ enum : df::SegmentName { shape = 1, pivot_mark = 2, ghost = 3, last_op = 4, spar
 
 struct State {
     Transform2D transform;
-    Point pivot{420, 260};
+    Point pivot{300, 200};
     bool dragging = false;
 };
 
@@ -28,7 +28,6 @@ void draw_house(df::DisplayFile& file) {
     const std::array<Point, 5> outline{
         {{380, 200}, {480, 200}, {480, 280}, {430, 330}, {380, 280}}};
     file.polygon(outline);
-    file.bar({420, 200}, {445, 245});
 }
 
 void build(df::DisplayFile& file, const State& state) {
@@ -43,8 +42,10 @@ void build(df::DisplayFile& file, const State& state) {
     file.set_color(df::colors::white);
     file.set_fill(df::FillStyle::Solid, df::colors::light_blue);
     draw_house(file);
+    file.set_fill(df::FillStyle::Solid, df::colors::brown);
+    file.bar({440, 200}, {462, 245}); // the door
     file.set_fill(df::FillStyle::Solid, df::colors::yellow);
-    file.bar({395, 255}, {410, 270});
+    file.bar({395, 240}, {415, 260}); // the window
     file.close_segment();
 
     file.create_segment(pivot_mark); // drawn at the origin, moved to the pivot

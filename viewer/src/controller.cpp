@@ -195,7 +195,7 @@ const Framebuffer& Controller::draw() {
     const auto started = std::chrono::steady_clock::now();
     bring_file_to_frame();
     Framebuffer& back = frame_.back();
-    render(animation_.file, view(), back);
+    back = renderer_.render_frame(animation_.file, view());
 
     if (overlays_.table) {
         const std::size_t rows =
@@ -210,8 +210,10 @@ const Framebuffer& Controller::draw() {
                                     playback_ == Playback::Playing ? "playing" : "paused"));
         lines.push_back(fmt::format("frame time {:.2f} ms  fps {:.1f} (target {:.4g})",
                                     draw_milliseconds_, presented_fps(), clock_.fps()));
-        lines.push_back(fmt::format("{}x{}  clip {}", back.width(), back.height(),
-                                    clipping_ == Clipping::On ? "on" : "off"));
+        const RenderStats& stats = renderer_.last_stats();
+        lines.push_back(fmt::format("{}x{}  clip {}  {} redraw, {} threads", back.width(),
+                                    back.height(), clipping_ == Clipping::On ? "on" : "off",
+                                    stats.full ? "full" : "incremental", stats.threads));
         draw_text_box(back, lines, Corner::TopRight, overlay_text_color);
     }
     if (overlays_.help) {

@@ -105,7 +105,7 @@ void build_cards(DisplayFile& file) {
     file.set_fill(FillStyle::Solid, colors::light_blue);
     file.bar({130, 150}, {270, 250});
     file.set_color(colors::black);
-    file.text({142, 240}, "segment 6");
+    file.text({142, 168}, "segment 6");
     file.close_segment();
 }
 
@@ -125,7 +125,8 @@ void build_ball(DisplayFile& file) {
     file.set_fill(FillStyle::Solid, colors::light_magenta);
     file.fill_circle({ball_rest.x, ball_rest.y + ball_radius}, ball_radius);
     file.set_color(colors::white);
-    file.arc({ball_rest.x, ball_rest.y + ball_radius}, ball_radius - 6, 100, 160);
+    file.set_line_width(3);
+    file.arc({ball_rest.x, ball_rest.y + ball_radius}, ball_radius - 7, 100, 160);
     file.close_segment();
 }
 

@@ -1,14 +1,15 @@
 // Controller: the viewer without SDL. It owns the animation and the double-buffered frame,
 // turns input events into actions and actions into changes of the display file (visibility,
 // highlighting), of the view (zoom, pan, size, clipping) and of playback, and draws each
-// picture: bring the display file to the frame's time, render into the back buffer, draw the
-// overlays, swap. The SDL shell and the headless writer both go through draw(), so a window
+// picture: bring the display file to the frame's time, render, draw the overlays into the back
+// buffer, swap. The SDL shell and the headless writer both go through draw(), so a window
 // and a PNG file show the very same pixels.
 #pragma once
 
 #include <df/display_file.hpp>
 #include <df/framebuffer.hpp>
 #include <df/interpreter.hpp>
+#include <df/renderer.hpp>
 #include <df/view.hpp>
 #include <df/viewer/actions.hpp>
 #include <df/viewer/animation.hpp>
@@ -79,6 +80,8 @@ public:
     const Overlays& overlays() const { return overlays_; }
     Clipping clipping() const { return clipping_; }
     std::optional<PickResult> picked() const { return picked_; }
+    // What the last picture cost the renderer (full or incremental, pixels, threads).
+    const RenderStats& render_stats() const { return renderer_.last_stats(); }
     // The current status message ("picked segment 3 …", "wrote dfview-0001.png"), or empty.
     const std::string& message() const { return message_; }
     // Segments whose visibility the user forced with 1 … 9, and to what.
@@ -119,6 +122,10 @@ private:
     std::int64_t wrapped(std::int64_t frame) const;
 
     Animation animation_;
+    // Draws the display file (on several threads; incrementally when few segments changed) into
+    // its own double buffer; the picture is then copied into frame_'s back buffer, where the
+    // overlays go, so that they never disturb the renderer's damage tracking.
+    Renderer renderer_;
     Frame frame_;
     InputMapper mapper_;
     FrameClock clock_;
