@@ -25,6 +25,9 @@ find_package(PNG REQUIRED)
 add_subdirectory(displayfile)
 add_subdirectory(interpreter)
 add_subdirectory(script)
+if(DF_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
 
 if(DF_BUILD_TESTS)
   enable_testing()
@@ -40,6 +43,10 @@ if(DF_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
+endif()
+
+if(DF_BUILD_VIEWER)
+  add_subdirectory(examples/programs) # after enable_testing(): each runs headless as a test
 endif()
 
 add_subdirectory(tools)
