@@ -30,6 +30,7 @@ add_test(NAME "docs: the displayfile usage example runs" COMMAND doc_example_dis
 add_test(NAME "packaging: find_package(displayfile) works for a user's own project"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-check
+          "-DCONSUMER_FLAGS=$<$<BOOL:${DF_SANITIZE}>:-fsanitize=address,undefined>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.cmake)
 
 if(DF_BUILD_VIEWER)
