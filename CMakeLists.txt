@@ -1,4 +1,5 @@
-# The segmented display-file graphics system: libraries displayfile and interpreter, tools, tests.
+# The segmented display-file graphics system: libraries displayfile, interpreter and script, tools,
+# tests.
 cmake_minimum_required(VERSION 3.25)
 project(displayfile VERSION 0.1.0 DESCRIPTION "Segmented display-file graphics system" LANGUAGES CXX)
 
@@ -24,6 +25,10 @@ find_package(PNG REQUIRED)
 
 add_subdirectory(displayfile)
 add_subdirectory(interpreter)
+add_subdirectory(script)
+if(DF_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
 
 if(DF_BUILD_TESTS)
   enable_testing()
@@ -41,7 +46,12 @@ if(DF_BUILD_BENCH)
   endif()
 endif()
 
+if(DF_BUILD_VIEWER)
+  add_subdirectory(examples/programs) # after enable_testing(): each runs headless as a test
+endif()
+
 add_subdirectory(tools)
+add_subdirectory(examples)
 # The fuzz harness library is always built (tests/reliability replays crash inputs through
 # it); the libFuzzer executables only with DF_BUILD_FUZZERS.
 add_subdirectory(fuzz)
