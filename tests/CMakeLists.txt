@@ -21,7 +21,7 @@ add_unit_test(interpreter_tests interpreter df::interpreter PNG::PNG)
 add_unit_test(script_tests script df::script)
 # Hostile input, the strong guarantee, and the inputs the fuzzers found, replayed through the
 # fuzz harness (fuzz/harness) built with the normal compiler.
-add_unit_test(reliability_tests reliability df::interpreter df::fuzz_harness)
+add_unit_test(reliability_tests reliability df::interpreter df::script df::fuzz_harness)
 
 # The usage example in docs/displayfile.md is compiled and run as a test.
 add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displayfile_example.cpp)

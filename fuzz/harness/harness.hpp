@@ -60,4 +60,11 @@ Framebuffer render_guarded(const DisplayFile& file, const View& view, int width,
 // segment_bounds queries; none may crash or hang.
 void fuzz_render(std::span<const std::uint8_t> data);
 
+// The .dfs parser and executor on the bytes as a script (df::try_load_scene, which must not
+// throw). A rejected script must come with 1 to max_diagnostics + 1 diagnostics, each at a
+// line and column >= 1 with a message. An accepted one must save and load back to an equal
+// display file and view (and save the same text again); its final state and up to 16 of its
+// frames are rendered into guarded targets.
+void fuzz_script(std::span<const std::uint8_t> data);
+
 } // namespace df::fuzz

@@ -75,7 +75,7 @@ constexpr std::array<CommandWord, 53> words{{
     {"duration", CommandKind::Duration},
 }};
 
-constexpr int max_frame_side = 16384;
+constexpr int max_frame_side = max_frame_dimension; // what render(…, Framebuffer&) allocates
 
 } // namespace
 
@@ -1004,12 +1004,32 @@ std::string_view nearest_word(std::string_view word, std::span<const std::string
     return best;
 }
 
+namespace {
+
+// A message quoting the script's own bytes with its control bytes (NUL, ESC, …) as \xHH, so
+// that printing a diagnostic cannot drive the terminal.
+std::string printable(std::string_view message) {
+    std::string out;
+    out.reserve(message.size());
+    for (const char c : message) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7F) {
+            out += fmt::format("\\x{:02X}", byte);
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
 Program parse_program(std::string_view text, std::string_view file_name,
                       std::vector<Diagnostic>& diagnostics) {
     Program program;
     program.file_name = std::string(file_name);
-    const auto report = [&](int line, int column, std::string message) {
-        diagnostics.push_back(Diagnostic{program.file_name, line, column, std::move(message)});
+    const auto report = [&](int line, int column, const std::string& message) {
+        diagnostics.push_back(Diagnostic{program.file_name, line, column, printable(message)});
     };
     if (text.starts_with("\xEF\xBB\xBF")) {
         text.remove_prefix(3); // a UTF-8 byte order mark

@@ -101,6 +101,7 @@ struct Command {
 struct Program {
     std::string file_name;
     std::vector<Command> commands;
+    ScriptLimits limits; // a replay runs within the limits the script was loaded with
 };
 
 // The script's command words, for the parser and for suggestions.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -33,7 +34,8 @@ struct KeyUse {
 
 class Executor {
 public:
-    explicit Executor(Mode mode) : mode_(mode) {}
+    Executor(Mode mode, const ScriptLimits& limits)
+        : file(limits.display_file), mode_(mode), limits_(limits) {}
 
     DisplayFile file;
     View view;
@@ -48,14 +50,26 @@ public:
     std::function<void(std::size_t)> on_frame;
 
     void execute(const Command& c);
+    const ScriptLimits& limits() const { return limits_; }
 
 private:
     Mode mode_;
+    ScriptLimits limits_;
     df::Ease ease_ = df::Ease::Linear;
+    void check_keyframe_limit() const;
+
     // A create that failed while nothing was open: the close that ends it is expected and
     // silently matched, so that one error is not reported twice.
     bool phantom_open_ = false;
 };
+
+void Executor::check_keyframe_limit() const {
+    if (keys.size() >= limits_.max_keyframes) {
+        throw Error(ErrorCode::LimitExceeded,
+                    fmt::format("more than {} keyframes (ScriptLimits::max_keyframes)",
+                                limits_.max_keyframes));
+    }
+}
 
 std::vector<Point> points(const std::vector<double>& n) {
     std::vector<Point> out;
@@ -243,6 +257,11 @@ void Executor::execute(const Command& c) {
         f.boundary_fill({n[0], n[1]}, c.color);
         return;
     case K::Frame:
+        if (frames.size() >= limits_.max_frames) {
+            throw Error(
+                ErrorCode::LimitExceeded,
+                fmt::format("more than {} frames (ScriptLimits::max_frames)", limits_.max_frames));
+        }
         frames.push_back(FrameMark{c.position.line, 0.0});
         if (on_frame) {
             on_frame(frames.size() - 1);
@@ -259,12 +278,14 @@ void Executor::execute(const Command& c) {
         return;
     case K::Key:
         if (mode_ == Mode::Load) {
+            check_keyframe_limit();
             timeline.add_key(c.name, n[0], c.ops, ease_);
             keys.push_back({c.name, c.position});
         }
         return;
     case K::KeyVisible:
         if (mode_ == Mode::Load) {
+            check_keyframe_limit();
             timeline.add_visibility(c.name, n[0],
                                     on(c.choice) ? Visibility::Visible : Visibility::Invisible);
             keys.push_back({c.name, c.position});
@@ -279,7 +300,7 @@ struct StopReplay {};
 // Replays the program, calling visit(index, executor) at each frame; stops after frame `last`.
 template <class Visit>
 void replay(const Program& program, std::size_t last, Visit&& visit) {
-    Executor executor(Mode::Replay);
+    Executor executor(Mode::Replay, program.limits);
     executor.on_frame = [&](std::size_t index) {
         visit(index, executor);
         if (index >= last) {
@@ -329,6 +350,11 @@ std::string Diagnostic::text() const {
 
 namespace {
 
+std::string too_large(const ScriptLimits& limits) {
+    return fmt::format("the script is larger than {} bytes (ScriptLimits::max_bytes)",
+                       limits.max_bytes);
+}
+
 std::string join_diagnostics(const std::vector<Diagnostic>& diagnostics) {
     std::string out;
     for (const Diagnostic& d : diagnostics) {
@@ -346,12 +372,18 @@ ScriptError::ScriptError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join_diagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
 std::optional<Scene> try_load_scene(std::string_view text, std::string_view file_name,
-                                    std::vector<Diagnostic>& diagnostics) {
+                                    std::vector<Diagnostic>& diagnostics,
+                                    const ScriptLimits& limits) {
     diagnostics.clear();
+    if (text.size() > limits.max_bytes) {
+        diagnostics.push_back(Diagnostic{std::string(file_name), 0, 0, too_large(limits)});
+        return std::nullopt;
+    }
     auto program = std::make_shared<script_detail::Program>(
         script_detail::parse_program(text, file_name, diagnostics));
+    program->limits = limits;
     const bool parse_errors = !diagnostics.empty();
-    Executor executor(Mode::Load);
+    Executor executor(Mode::Load, limits);
     if (diagnostics.size() <= max_diagnostics) {
         for (const Command& command : program->commands) {
             try {
@@ -376,6 +408,20 @@ std::optional<Scene> try_load_scene(std::string_view text, std::string_view file
             }
         }
     }
+    // A keyframed animation (without `frame` commands) plays duration · fps + 1 frames.
+    if (diagnostics.empty() && executor.frames.empty() && !executor.keys.empty()) {
+        const double duration =
+            executor.duration ? *executor.duration : executor.timeline.end_time();
+        const double frames = std::floor(duration * executor.fps + 1e-9) + 1;
+        if (!(frames <= static_cast<double>(limits.max_frames))) {
+            const script_detail::Position at = executor.keys.back().position;
+            diagnostics.push_back(Diagnostic{
+                program->file_name, at.line, at.column,
+                fmt::format("the animation plays {} frames ({} s at {} fps), more than {} "
+                            "(ScriptLimits::max_frames)",
+                            frames, duration, executor.fps, limits.max_frames)});
+        }
+    }
     if (!diagnostics.empty()) {
         script_detail::sort_and_limit(diagnostics);
         return std::nullopt;
@@ -397,38 +443,41 @@ std::optional<Scene> try_load_scene(std::string_view text, std::string_view file
     return scene;
 }
 
-Scene load_scene(std::string_view text, std::string_view file_name) {
+Scene load_scene(std::string_view text, std::string_view file_name, const ScriptLimits& limits) {
     std::vector<Diagnostic> diagnostics;
-    auto scene = try_load_scene(text, file_name, diagnostics);
+    auto scene = try_load_scene(text, file_name, diagnostics, limits);
     if (!scene) {
         throw ScriptError(std::move(diagnostics));
     }
     return std::move(*scene);
 }
 
-Scene load_scene_file(const std::string& path) {
-    std::string text;
-    std::string name = path;
-    if (path == "-") {
-        name = "<stdin>";
-        text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-        if (std::cin.bad()) {
-            throw ScriptError({Diagnostic{name, 0, 0, "cannot read standard input"}});
-        }
-    } else {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
+Scene load_scene_file(const std::string& path, const ScriptLimits& limits) {
+    std::string name = path == "-" ? std::string("<stdin>") : path;
+    std::ifstream file;
+    if (path != "-") {
+        file.open(path, std::ios::binary);
+        if (!file) {
             throw ScriptError(
                 {Diagnostic{name, 0, 0, fmt::format("cannot open: {}", std::strerror(errno))}});
         }
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        if (in.bad()) {
-            throw ScriptError({Diagnostic{name, 0, 0, "cannot read the file"}});
-        }
-        text = std::move(buffer).str();
     }
-    return load_scene(text, name);
+    std::istream& in = path == "-" ? std::cin : file;
+    // Read at most one byte more than the limit, so that a 10 GB file costs nothing.
+    std::string text;
+    std::array<char, 1 << 16> chunk;
+    while (in && text.size() <= limits.max_bytes) {
+        in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    }
+    if (in.bad()) {
+        throw ScriptError({Diagnostic{
+            name, 0, 0, path == "-" ? "cannot read standard input" : "cannot read the file"}});
+    }
+    if (text.size() > limits.max_bytes) {
+        throw ScriptError({Diagnostic{name, 0, 0, too_large(limits)}});
+    }
+    return load_scene(text, name, limits);
 }
 
 // ---- Scene ----------------------------------------------------------------------------------

@@ -94,17 +94,32 @@ struct Scene {
     void for_each_frame(const std::function<void(const FrameView&)>& visit) const;
 };
 
+// The resources a script may ask for. Passing one is an error of the script (a diagnostic),
+// not an out-of-memory kill or a hang; raise them for big scenes. Parsing keeps every command,
+// so a script costs up to about 20 times its size in memory.
+struct ScriptLimits {
+    std::size_t max_bytes = std::size_t{16} << 20;    // the script's text (16 MiB)
+    std::size_t max_keyframes = std::size_t{1} << 16; // `key` and `keyvisible` commands
+    // `frame` commands, or the frames a keyframed animation plays (duration · fps + 1): what
+    // dfrender writes. 100000 frames is 55 minutes at 30 fps.
+    std::size_t max_frames = 100000;
+    Limits display_file; // the scene's display file: instructions, vertices, text, widths
+};
+
 // Parses and runs a script into a fresh scene. Throws ScriptError with every diagnostic (and
 // nothing is produced) if the script has any error. file_name is used in the diagnostics only.
-Scene load_scene(std::string_view text, std::string_view file_name = "<script>");
+Scene load_scene(std::string_view text, std::string_view file_name = "<script>",
+                 const ScriptLimits& limits = {});
 
 // The same without the exception: the scene, or nothing with the diagnostics filled in.
 std::optional<Scene> try_load_scene(std::string_view text, std::string_view file_name,
-                                    std::vector<Diagnostic>& diagnostics);
+                                    std::vector<Diagnostic>& diagnostics,
+                                    const ScriptLimits& limits = {});
 
-// Reads and loads a file ("-" is standard input, named "<stdin>"). A file that cannot be read
-// is reported as a ScriptError with one diagnostic at line 0.
-Scene load_scene_file(const std::string& path);
+// Reads and loads a file ("-" is standard input, named "<stdin>"). A file that cannot be read,
+// or is larger than limits.max_bytes (checked before it is read), is reported as a ScriptError
+// with one diagnostic at line 0.
+Scene load_scene_file(const std::string& path, const ScriptLimits& limits = {});
 
 // The display file and view as a script: the view (size, background, window, viewport, clip),
 // then every named segment in store order (create, its instructions, close, its attributes
