@@ -34,6 +34,7 @@ struct Options {
     bool check = false;
     std::string save;
     bool quiet = false;
+    df::ScriptLimits limits;
 };
 
 struct UsageError {
@@ -111,9 +112,9 @@ std::pair<int, int> parse_size(const std::string& text) {
             }
             value = value * 10 + (c - '0');
         }
-        if (value < 1 || value > 16384) {
-            throw UsageError{
-                fmt::format("--size {}: width and height must be between 1 and 16384", text)};
+        if (value < 1 || value > df::max_frame_dimension) {
+            throw UsageError{fmt::format("--size {}: width and height must be between 1 and {}",
+                                         text, df::max_frame_dimension)};
         }
         return value;
     };
@@ -179,7 +180,7 @@ int run(const Options& options) {
 
     df::Scene scene;
     try {
-        scene = df::load_scene_file(options.scene);
+        scene = df::load_scene_file(options.scene, options.limits);
     } catch (const df::ScriptError& error) {
         fmt::print(stderr, "{}\n", error.what());
         return exit_script_error;
@@ -257,6 +258,20 @@ int main(int argc, char** argv) {
                    "write the display file as it stands at the end of the script as a .dfs")
         ->type_name("OUT.dfs");
     app.add_flag("-q,--quiet", options.quiet, "no progress line while writing frames");
+    // The resource limits (docs/reliability.md), for scenes bigger than the defaults allow.
+    df::ScriptLimits& limits = options.limits;
+    app.add_option("--max-script-bytes", limits.max_bytes, "largest script read (default 16 MiB)")
+        ->type_name("N");
+    app.add_option("--max-frames", limits.max_frames, "most frames a scene may have (100000)")
+        ->type_name("N");
+    app.add_option("--max-keyframes", limits.max_keyframes, "most keyframes (65536)")
+        ->type_name("N");
+    app.add_option("--max-instructions", limits.display_file.max_instructions,
+                   "most instructions in the display file (2^28)")
+        ->type_name("N");
+    app.add_option("--max-points", limits.display_file.max_points_per_primitive,
+                   "most vertices of one primitive (2^24)")
+        ->type_name("N");
     app.footer("Exit status: 0 success, 1 script error, 2 usage error.\n\n"
                "Examples:\n"
                "  dfrender house.dfs -o house.png\n"
