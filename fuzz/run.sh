@@ -60,6 +60,8 @@ options() {
   echo "-timeout=$timeout_seconds -rss_limit_mb=$rss_limit_mb -malloc_limit_mb=$malloc_limit_mb"
   echo "-print_final_stats=1"
   [ -f "fuzz/dict/$target.dict" ] && echo "-dict=fuzz/dict/$target.dict"
+  # The example scenes are up to 24 KB; mutating inputs that long halves the rate.
+  [ "$target" = script ] && echo "-max_len=8192"
   return 0
 }
 
@@ -94,7 +96,9 @@ merge_target() {
   seeds=$(extra_seeds "$target")
   rm -rf "$merged"
   mkdir -p "$merged" "$build/corpus/$target"
-  nice -n 19 "$build/fuzz/fuzz_$target" $(options "$target") -merge=1 "$merged" \
+  # Edges only (-use_counters=0): the committed corpus keeps one input per new edge, not per
+  # hit-count bucket, which makes it a few hundred files rather than thousands.
+  nice -n 19 "$build/fuzz/fuzz_$target" $(options "$target") -use_counters=0 -merge=1 "$merged" \
     "fuzz/corpus/$target" "$build/corpus/$target" "$seeds"
   rm -rf "fuzz/corpus/$target"
   mv "$merged" "fuzz/corpus/$target"

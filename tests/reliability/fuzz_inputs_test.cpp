@@ -55,10 +55,30 @@ std::string png_error_of(const std::vector<std::uint8_t>& bytes) {
 TEST_CASE("Every PNG input the fuzzer kept or found replays through the PNG harness",
           "[reliability][fuzz][png]") {
     const auto inputs = inputs_of("png");
-    REQUIRE(inputs.size() >= 20);
+    REQUIRE(inputs.size() >= 24);
     for (const auto& path : inputs) {
         CAPTURE(path.string());
         df::fuzz::fuzz_png(read_bytes(path)); // aborts on a broken property
+    }
+}
+
+TEST_CASE("Every render input the fuzzer kept replays through the render harness",
+          "[reliability][fuzz][render]") {
+    const auto inputs = inputs_of("render");
+    REQUIRE(inputs.size() >= 100);
+    for (const auto& path : inputs) {
+        CAPTURE(path.string());
+        df::fuzz::fuzz_render(read_bytes(path));
+    }
+}
+
+TEST_CASE("Every script input the fuzzer kept replays through the script harness",
+          "[reliability][fuzz][script]") {
+    const auto inputs = inputs_of("script");
+    REQUIRE(inputs.size() >= 100);
+    for (const auto& path : inputs) {
+        CAPTURE(path.string());
+        df::fuzz::fuzz_script(read_bytes(path));
     }
 }
 
