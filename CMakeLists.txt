@@ -1,4 +1,5 @@
-# The segmented display-file graphics system: libraries displayfile and interpreter, tools, tests.
+# The segmented display-file graphics system: libraries displayfile, interpreter and script, tools,
+# tests.
 cmake_minimum_required(VERSION 3.25)
 project(displayfile VERSION 0.1.0 DESCRIPTION "Segmented display-file graphics system" LANGUAGES CXX)
 
@@ -23,8 +24,9 @@ find_package(PNG REQUIRED)
 
 add_subdirectory(displayfile)
 add_subdirectory(interpreter)
+add_subdirectory(script)
 if(DF_BUILD_VIEWER)
-  add_subdirectory(viewer)
+  add_subdirectory(viewer) # after script/: dfview loads .dfs scenes through df::script
 endif()
 
 if(DF_BUILD_TESTS)
@@ -43,9 +45,6 @@ if(DF_BUILD_BENCH)
   endif()
 endif()
 
-if(DF_BUILD_VIEWER)
-  add_subdirectory(examples/programs) # after enable_testing(): each runs headless as a test
-endif()
-
 add_subdirectory(tools)
+add_subdirectory(examples)
 add_subdirectory(packaging)

@@ -18,6 +18,7 @@ endfunction()
 
 add_unit_test(displayfile_tests displayfile df::displayfile)
 add_unit_test(interpreter_tests interpreter df::interpreter PNG::PNG)
+add_unit_test(script_tests script df::script)
 
 # The usage example in docs/displayfile.md is compiled and run as a test.
 add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displayfile_example.cpp)
@@ -39,6 +40,15 @@ if(DF_BUILD_VIEWER)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_test.sh $<TARGET_FILE:dfview>)
   add_test(NAME "viewer: dfview --headless writes the demo's frames"
            COMMAND dfview --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/dfview_headless)
+
+  # dfview plays scenes frame for frame as dfrender renders them.
+  foreach(scene tests/viewer/scenes/frames_and_keys tests/viewer/scenes/keys examples/scenes/clipping)
+    get_filename_component(scene_name ${scene} NAME)
+    add_test(NAME "viewer: dfview --headless ${scene_name}.dfs gives dfrender's frames"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/dfview_matches_dfrender.sh
+                     $<TARGET_FILE:dfview> $<TARGET_FILE:dfrender> ${PROJECT_SOURCE_DIR}/${scene}.dfs
+                     ${CMAKE_CURRENT_BINARY_DIR}/dfview_matches_dfrender/${scene_name})
+  endforeach()
 
   # The complete program in docs/viewer.md is compiled, run headless, and shown as it is.
   add_executable(doc_example_viewer ${PROJECT_SOURCE_DIR}/docs/examples/viewer_example.cpp)
