@@ -38,6 +38,9 @@ if(DF_BUILD_VIEWER)
 
   add_test(NAME "viewer: dfview without a display names the headless command and fails"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_test.sh $<TARGET_FILE:dfview>)
+  add_test(NAME "viewer: dfview --help lists the controls" COMMAND dfview --help)
+  set_tests_properties("viewer: dfview --help lists the controls" PROPERTIES
+    PASS_REGULAR_EXPRESSION "space +pause / resume.*1 \\.\\.\\. 9 +toggle the visibility.*Esc +quit")
   add_test(NAME "viewer: dfview --headless writes the demo's frames"
            COMMAND dfview --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/dfview_headless)
 
