@@ -1,9 +1,16 @@
-# Google Benchmark programs; each bench_*.cpp is its own executable.
+# Benchmarks. Each bench_*.cpp is its own Google Benchmark executable.
+
+# The standard workloads W1…W7 (shared/bench/workloads.md) and their display-file builders.
+add_library(df_bench_workloads STATIC workloads/workloads.cpp)
+target_link_libraries(df_bench_workloads PUBLIC df::displayfile)
+target_include_directories(df_bench_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+df_set_warnings(df_bench_workloads)
+
 file(GLOB DF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source ${DF_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE df::interpreter benchmark::benchmark fmt::fmt)
+  target_link_libraries(${name} PRIVATE df::interpreter df_bench_workloads benchmark::benchmark fmt::fmt)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src)
   df_set_warnings(${name})
 endforeach()
