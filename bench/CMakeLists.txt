@@ -14,3 +14,11 @@ foreach(source ${DF_BENCH_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src)
   df_set_warnings(${name})
 endforeach()
+
+# The workloads' own tests (here rather than in tests/: the library exists only with bench/).
+if(DF_BUILD_TESTS)
+  add_executable(bench_workloads_tests ${PROJECT_SOURCE_DIR}/tests/bench/workloads_test.cpp)
+  target_link_libraries(bench_workloads_tests PRIVATE df_bench_workloads Catch2::Catch2WithMain)
+  df_set_warnings(bench_workloads_tests)
+  catch_discover_tests(bench_workloads_tests TEST_PREFIX "bench_workloads_tests: ")
+endif()
