@@ -34,7 +34,7 @@ TEST_CASE("SplitMix64 seeded with 0 gives the published first outputs") {
     CHECK(random.next() == 0x06C45D188009454Fu);
 }
 
-TEST_CASE("range is inclusive at both ends and unit stays in [0, 1)") {
+TEST_CASE("range is inclusive at both ends and unit is at least 0 and below 1") {
     df::bench::SplitMix64 random;
     bool saw_lo = false;
     bool saw_hi = false;

@@ -1,0 +1,79 @@
+// Our whole pipeline: the workload recorded into a df::DisplayFile once (untimed), then every
+// timed unit is df::render of that display file into a 1920x1080 df::Framebuffer (clear,
+// display-file walk, segment transform, clip, raster). W6 sets every segment's transform and
+// renders in full; W7 sets the 10 moved segments' transforms and draws the frame with
+// df::Renderer::render_frame on one thread, which redraws only the damaged rectangles.
+#include "race/painter.hpp"
+
+#include <df/interpreter.hpp>
+#include <df/renderer.hpp>
+
+namespace df::bench {
+
+namespace {
+
+class OurPainter final : public Painter {
+public:
+    OurPainter() : target_(frame_width, frame_height) {
+        view_.width = frame_width;
+        view_.height = frame_height;
+    }
+
+    std::string_view name() const override { return "ours"; }
+    bool supports(PrimitiveKind) const override { return true; }
+
+    void prepare(const Workload& workload) override {
+        view_.background = workload.background;
+        shown_ = &target_;
+        incremental_ = workload.id == WorkloadId::W7;
+        if (workload.kind == PrimitiveKind::Star) {
+            state_.emplace(workload);
+            file_ = record_scene(workload, *state_);
+            if (incremental_) {
+                // One thread, like every other column; the first frame is a full redraw.
+                renderer_ = std::make_unique<Renderer>(RenderOptions{1, Incremental::On});
+                shown_ = &renderer_->render_frame(file_, view_);
+            }
+        } else {
+            state_.reset();
+            file_ = record_primitives(workload);
+        }
+    }
+
+    void run() override {
+        if (state_) {
+            pose_scene(file_, *state_, state_->advance());
+        }
+        if (incremental_) {
+            shown_ = &renderer_->render_frame(file_, view_);
+        } else {
+            render(file_, view_, target_);
+        }
+    }
+
+    void redraw_scene() override {
+        render(file_, view_, target_);
+        shown_ = &target_;
+    }
+
+    PictureView picture() const override {
+        return {shown_->data(), shown_->width(), shown_->height(), shown_->stride()};
+    }
+
+private:
+    DisplayFile file_;
+    View view_;
+    Framebuffer target_;
+    const Framebuffer* shown_ = &target_;
+    bool incremental_ = false;
+    std::unique_ptr<Renderer> renderer_;
+    std::optional<SceneState> state_;
+};
+
+} // namespace
+
+std::unique_ptr<Painter> make_our_painter() {
+    return std::make_unique<OurPainter>();
+}
+
+} // namespace df::bench
