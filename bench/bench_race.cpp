@@ -48,9 +48,9 @@ void print_usage() {
         "  --only     workloads among W1 W1c W2 W3 W4o W4f W5c W5r W6 W7 (default all)\n"
         "  --impl     implementations among ours textbook cairo cairo-aa sdl2 (default "
         "all)\n"
-        "  --quick    the first 1 %% of each workload (W6/W7: 100 objects): a smoke test\n"
+        "  --quick    the first 1 % of each workload (W6/W7: 100 objects): a smoke test\n"
         "  --check    exit 1 unless ours and textbook draw identical pixels, ours and cairo\n"
-        "             differ in at most 0.5 %% of the frame on the fills (W3, W4f, W5r)\n"
+        "             differ in at most 0.5 % of the frame on the fills (W3, W4f, W5r)\n"
         "             and every W7 incremental picture of ours equals a full redraw\n");
 }
 
@@ -208,6 +208,11 @@ struct Agreement {
     std::int64_t differing = 0;
 };
 
+struct Note {
+    std::string implementation;
+    std::string text;
+};
+
 struct Row {
     WorkloadId id = WorkloadId::W1;
     bool milliseconds = false;
@@ -216,6 +221,7 @@ struct Row {
     std::vector<Agreement> agreement;
     // W7: each implementation's incremental picture against its own full redraw.
     std::vector<Agreement> incremental;
+    std::vector<Note> notes;
 };
 
 std::int64_t differing_pixels(const df::bench::PictureView& a, const df::bench::PictureView& b) {
@@ -276,6 +282,11 @@ Row race(WorkloadId id, const Options& options) {
                                              : std::nullopt);
         if (column.supported && reference == nullptr) {
             reference = &column;
+        }
+    }
+    for (const Column& column : columns) {
+        if (column.supported && !column.painter->note().empty()) {
+            row.notes.push_back({column.name, column.painter->note()});
         }
     }
     if (workload.kind == PrimitiveKind::Star &&
@@ -367,6 +378,12 @@ void print_agreement_table(const std::vector<Row>& rows) {
             fmt::print(" {} {};", a.peer, group_thousands(a.differing));
         }
         fmt::print("\n");
+    }
+    for (const Row& row : rows) {
+        for (const Note& note : row.notes) {
+            fmt::print("- {} {}: {}\n", df::bench::workload_name(row.id), note.implementation,
+                       note.text);
+        }
     }
 }
 

@@ -8,6 +8,8 @@
 #include <df/interpreter.hpp>
 #include <df/renderer.hpp>
 
+#include <string>
+
 namespace df::bench {
 
 namespace {
@@ -58,6 +60,17 @@ public:
 
     PictureView picture() const override {
         return {shown_->data(), shown_->width(), shown_->height(), shown_->stride()};
+    }
+
+    std::string note() const override {
+        if (!incremental_) {
+            return {};
+        }
+        const RenderStats& s = renderer_->last_stats();
+        return (s.full ? std::string("last frame a full redraw, ") : std::string()) +
+               std::to_string(s.damaged_rects) + " damaged rectangles, " +
+               std::to_string(s.damaged_pixels) + " pixels, " + std::to_string(s.segments_drawn) +
+               " segment walks in the last frame";
     }
 
 private:

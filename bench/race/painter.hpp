@@ -41,6 +41,8 @@ public:
     // incremental picture can be checked against it.
     virtual void redraw_scene() = 0;
     virtual PictureView picture() const = 0;
+    // Anything worth printing under the tables about the last unit (empty: nothing).
+    virtual std::string note() const { return {}; }
 };
 
 std::unique_ptr<Painter> make_our_painter();
