@@ -5,3 +5,8 @@ foreach(generator koch_snowflake hilbert_curve bouncing_ball)
   target_link_libraries(${generator} PRIVATE df::script fmt::fmt)
   df_set_warnings(${generator})
 endforeach()
+
+# The example programs on the viewer's animation API; each runs headless as a test.
+if(DF_BUILD_VIEWER)
+  add_subdirectory(programs)
+endif()

@@ -1,8 +1,11 @@
 // Keyframe tracks for C++ animations: a value (a number or a point) given at key times and
-// interpolated between them, linearly or with ease-in-out (slow in, slow out).
+// interpolated between them, linearly or with ease-in-out (slow in, slow out). Keyframed image
+// transformations are the script library's df::KeyframeTrack and df::Timeline
+// (<df/keyframes.hpp>), usable from C++ as they are.
 #pragma once
 
 #include <df/geometry.hpp>
+#include <df/keyframes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,21 +14,13 @@
 
 namespace df::viewer {
 
-enum class Ease : unsigned char {
-    Linear,
-    InOut, // smoothstep 3u² − 2u³: zero speed at both keys
-};
+// The script library's timing (Ease::Linear, Ease::InOut: smoothstep 3u² − 2u³, zero speed
+// at both keys), so that a C++ track and a script's `ease` mean the same.
+using Ease = ::df::Ease;
 
 // The eased fraction of an interval: u in [0, 1] (clamped) → [0, 1].
-constexpr double eased(Ease ease, double u) {
-    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
-    switch (ease) {
-    case Ease::Linear:
-        return u;
-    case Ease::InOut:
-        return u * u * (3.0 - 2.0 * u);
-    }
-    return u;
+inline double eased(Ease ease, double u) {
+    return ::df::ease_fraction(ease, u);
 }
 
 constexpr double interpolate(double a, double b, double u) {
