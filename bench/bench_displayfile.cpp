@@ -51,9 +51,9 @@ void append_lines_warm(benchmark::State& state) {
         benchmark::DoNotOptimize(file.free_index());
         ++name;
     }
-    state.counters["ns_per_append"] = benchmark::Counter(
-        static_cast<double>(state.iterations()) * static_cast<double>(n),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_append"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(append_lines_warm)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->Iterations(5);
 
