@@ -289,18 +289,6 @@ Row race(WorkloadId id, const Options& options) {
             row.notes.push_back({column.name, column.painter->note()});
         }
     }
-    if (workload.kind == PrimitiveKind::Star &&
-        workload.moving_per_frame < workload.objects.size()) {
-        for (Column& column : columns) {
-            const df::bench::PictureView now = column.painter->picture();
-            std::vector<std::uint32_t> copy(static_cast<std::size_t>(now.height * now.stride));
-            std::copy_n(now.pixels, copy.size(), copy.begin());
-            column.painter->redraw_scene();
-            const df::bench::PictureView before{copy.data(), now.width, now.height, now.stride};
-            row.incremental.push_back(
-                {column.name, differing_pixels(before, column.painter->picture())});
-        }
-    }
     if (reference != nullptr) {
         row.reference = reference->name;
         for (const Column& column : columns) {
@@ -309,6 +297,22 @@ Row race(WorkloadId id, const Options& options) {
                     {column.name,
                      differing_pixels(reference->painter->picture(), column.painter->picture())});
             }
+        }
+    }
+    // After the comparison above: this leaves every W7 picture a full redraw.
+    if (workload.kind == PrimitiveKind::Star &&
+        workload.moving_per_frame < workload.objects.size()) {
+        for (Column& column : columns) {
+            if (!column.supported) {
+                continue;
+            }
+            const df::bench::PictureView now = column.painter->picture();
+            std::vector<std::uint32_t> copy(static_cast<std::size_t>(now.height * now.stride));
+            std::copy_n(now.pixels, copy.size(), copy.begin());
+            column.painter->redraw_scene();
+            const df::bench::PictureView before{copy.data(), now.width, now.height, now.stride};
+            row.incremental.push_back(
+                {column.name, differing_pixels(before, column.painter->picture())});
         }
     }
     return row;
