@@ -19,6 +19,9 @@ endfunction()
 add_unit_test(displayfile_tests displayfile df::displayfile)
 add_unit_test(interpreter_tests interpreter df::interpreter PNG::PNG)
 add_unit_test(script_tests script df::script)
+# Hostile input, the strong guarantee, and the inputs the fuzzers found, replayed through the
+# fuzz harness (fuzz/harness) built with the normal compiler.
+add_unit_test(reliability_tests reliability df::interpreter df::script df::fuzz_harness)
 
 # The usage example in docs/displayfile.md is compiled and run as a test.
 add_executable(doc_example_displayfile ${PROJECT_SOURCE_DIR}/docs/examples/displayfile_example.cpp)
@@ -32,6 +35,41 @@ add_test(NAME "packaging: find_package(displayfile) works for a user's own proje
           -DWORK_DIR=${PROJECT_BINARY_DIR}/packaging-check
           "-DCONSUMER_FLAGS=$<$<BOOL:${DF_SANITIZE}>:-fsanitize=address,undefined>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.cmake)
+
+# valgrind memcheck, once per CI run, over a small subset (the dev preset turns it on; ASan
+# and valgrind cannot share a process). libpng's longjmp error path and the display file's
+# copy-heavy operations are where a leak or an uninitialised read would hide.
+option(DF_VALGRIND "Run a subset of the tests under valgrind memcheck (ctest label valgrind)" OFF)
+if(DF_VALGRIND)
+  if(DF_SANITIZE OR DF_BUILD_FUZZERS)
+    message(FATAL_ERROR "DF_VALGRIND cannot be combined with DF_SANITIZE or DF_BUILD_FUZZERS")
+  endif()
+  find_program(DF_VALGRIND_PROGRAM valgrind)
+  if(NOT DF_VALGRIND_PROGRAM)
+    message(WARNING "valgrind not found (apt-get install valgrind): the valgrind tests are left out")
+  else()
+    function(add_valgrind_test name target)
+      add_test(NAME "valgrind: ${name}"
+        COMMAND ${DF_VALGRIND_PROGRAM} --error-exitcode=1 --leak-check=full --num-callers=30
+                $<TARGET_FILE:${target}> ${ARGN})
+      set_tests_properties("valgrind: ${name}" PROPERTIES LABELS valgrind TIMEOUT 900)
+    endfunction()
+    add_valgrind_test("displayfile_tests but the long random walk" displayfile_tests
+                      "~Random operation sequences*")
+    add_valgrind_test("interpreter_tests [png]" interpreter_tests "[png]")
+    add_valgrind_test("reliability_tests [hostile] and [png]" reliability_tests
+                      "[hostile]~[render]~[large],[png]~[large],Hostile input: huge line widths*")
+  endif()
+endif()
+
+# ThreadSanitizer (the tsan preset) over the tests of the one component with threads, the
+# Renderer's banded frames.
+if(DF_SANITIZE_THREAD)
+  add_test(NAME "tsan: the Renderer threads (tests/interpreter/renderer_test.cpp)"
+    COMMAND interpreter_tests "-#" "[#renderer_test]")
+  set_tests_properties("tsan: the Renderer threads (tests/interpreter/renderer_test.cpp)"
+    PROPERTIES LABELS tsan)
+endif()
 
 if(DF_BUILD_VIEWER)
   add_unit_test(viewer_tests viewer df::viewer)
