@@ -27,7 +27,7 @@ add_subdirectory(displayfile)
 add_subdirectory(interpreter)
 add_subdirectory(script)
 if(DF_BUILD_VIEWER)
-  add_subdirectory(viewer)
+  add_subdirectory(viewer) # after script/: dfview loads .dfs scenes through df::script
 endif()
 
 if(DF_BUILD_TESTS)
@@ -44,10 +44,6 @@ if(DF_BUILD_BENCH)
   else()
     message(STATUS "Google Benchmark not found: bench/ is not built")
   endif()
-endif()
-
-if(DF_BUILD_VIEWER)
-  add_subdirectory(examples/programs) # after enable_testing(): each runs headless as a test
 endif()
 
 add_subdirectory(tools)

@@ -77,8 +77,20 @@ if(DF_BUILD_VIEWER)
 
   add_test(NAME "viewer: dfview without a display names the headless command and fails"
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display_test.sh $<TARGET_FILE:dfview>)
+  add_test(NAME "viewer: dfview --help lists the controls" COMMAND dfview --help)
+  set_tests_properties("viewer: dfview --help lists the controls" PROPERTIES
+    PASS_REGULAR_EXPRESSION "space +pause / resume.*1 \\.\\.\\. 9 +toggle the visibility.*Esc +quit")
   add_test(NAME "viewer: dfview --headless writes the demo's frames"
            COMMAND dfview --headless --frames 3 -o ${CMAKE_CURRENT_BINARY_DIR}/dfview_headless)
+
+  # dfview plays scenes frame for frame as dfrender renders them.
+  foreach(scene tests/viewer/scenes/frames_and_keys tests/viewer/scenes/keys examples/scenes/clipping)
+    get_filename_component(scene_name ${scene} NAME)
+    add_test(NAME "viewer: dfview --headless ${scene_name}.dfs gives dfrender's frames"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/dfview_matches_dfrender.sh
+                     $<TARGET_FILE:dfview> $<TARGET_FILE:dfrender> ${PROJECT_SOURCE_DIR}/${scene}.dfs
+                     ${CMAKE_CURRENT_BINARY_DIR}/dfview_matches_dfrender/${scene_name})
+  endforeach()
 
   # The complete program in docs/viewer.md is compiled, run headless, and shown as it is.
   add_executable(doc_example_viewer ${PROJECT_SOURCE_DIR}/docs/examples/viewer_example.cpp)

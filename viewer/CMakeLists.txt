@@ -1,5 +1,5 @@
-# viewer: the animation API, the viewer's logic (plain C++, tested without SDL), the SDL2 shell
-# (src/sdl_shell.cpp, the only file that includes SDL) and dfview.
+# viewer: the animation API, .dfs scenes as animations, the viewer's logic (plain C++, tested
+# without SDL), the SDL2 shell (src/sdl_shell.cpp, the only file that includes SDL) and dfview.
 find_package(SDL2 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
@@ -10,6 +10,7 @@ add_library(dfviewer
   src/demo.cpp
   src/overlay.cpp
   src/run.cpp
+  src/scene.cpp
   src/sdl_shell.cpp
 )
 add_library(df::viewer ALIAS dfviewer)
@@ -18,14 +19,8 @@ target_include_directories(dfviewer
   # The overlays draw with the interpreter's Canvas and 8x8 text (internal headers).
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/interpreter/src)
 target_compile_features(dfviewer PUBLIC cxx_std_20)
-target_link_libraries(dfviewer PUBLIC df::interpreter PRIVATE SDL2::SDL2 CLI11::CLI11 fmt::fmt)
+target_link_libraries(dfviewer PUBLIC df::interpreter df::script PRIVATE SDL2::SDL2 CLI11::CLI11 fmt::fmt)
 df_set_warnings(dfviewer)
-# .dfs scenes, when the script library is part of the build (viewer/ comes after script/).
-if(TARGET dfscript)
-  target_sources(dfviewer PRIVATE src/scene.cpp)
-  target_link_libraries(dfviewer PUBLIC df::script)
-  target_compile_definitions(dfviewer PUBLIC DF_VIEWER_HAS_SCENES=1)
-endif()
 
 add_executable(dfview dfview.cpp)
 target_include_directories(dfview PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,9 +3,7 @@
 
 #include <df/viewer/demo.hpp>
 #include <df/viewer/run.hpp>
-#ifdef DF_VIEWER_HAS_SCENES
 #include <df/viewer/scene.hpp>
-#endif
 
 #include <fmt/core.h>
 
@@ -33,7 +31,6 @@ int main(int argc, char** argv) {
     if (scene.empty()) {
         return run(std::move(demo), flags.to_options(name));
     }
-#ifdef DF_VIEWER_HAS_SCENES
     try {
         Animation animation = animation_from_scene(df::load_scene_file(scene), "dfview: " + scene);
         return run(std::move(animation), flags.to_options(name));
@@ -45,8 +42,4 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "{}", text);
         return 1;
     }
-#else
-    fmt::print(stderr, "{}: cannot load {}: this build has no .dfs loader\n", name, scene);
-    return 1;
-#endif
 }
