@@ -33,7 +33,8 @@ void run_render(benchmark::State& state, const df::DisplayFile& file, double pri
         df::render(file, view, frame);
         benchmark::DoNotOptimize(frame.data());
     }
-    state.counters["ns_per_primitive"] =
+    // An inverted rate is printed as a time: the time per primitive.
+    state.counters["per_primitive"] =
         benchmark::Counter(static_cast<double>(state.iterations()) * primitives,
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
@@ -138,8 +139,8 @@ void retained_scene(benchmark::State& state) {
         animate(file, origins, frame++, moving);
         benchmark::DoNotOptimize(renderer.render_frame(file, view).data());
     }
-    state.counters["ms_per_frame"] =
-        benchmark::Counter(static_cast<double>(state.iterations()) * 1000.0,
+    state.counters["per_frame"] =
+        benchmark::Counter(static_cast<double>(state.iterations()),
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 // Args: threads, segments moving per frame, incremental.
