@@ -11,8 +11,10 @@
 #include <atomic>
 #include <cerrno>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 namespace df {
 
@@ -242,13 +244,61 @@ std::string save_scene(const Scene& scene) {
     return out;
 }
 
+std::string FileSystem::resolve_links(const std::string& path) {
+    // Linux's limit (MAXSYMLINKS) too: a longer chain is almost surely a loop.
+    constexpr int max_links = 40;
+    std::string current = path;
+    for (int links = 0;; ++links) {
+        struct stat status {};
+        if (::lstat(current.c_str(), &status) != 0 || !S_ISLNK(status.st_mode)) {
+            return current; // not there (then it is created) or not a link
+        }
+        if (links == max_links) {
+            throw std::system_error(ELOOP, std::generic_category(),
+                                    "too many symbolic links: " + path);
+        }
+        std::vector<char> buffer(256);
+        ssize_t length = 0;
+        while ((length = ::readlink(current.c_str(), buffer.data(), buffer.size())) >= 0 &&
+               static_cast<std::size_t>(length) == buffer.size()) {
+            buffer.resize(buffer.size() * 2); // possibly cut short: read again
+        }
+        if (length < 0) {
+            throw_errno("cannot read the symbolic link " + current);
+        }
+        std::string target(buffer.data(), static_cast<std::size_t>(length));
+        const std::size_t slash = current.rfind('/');
+        if (!target.empty() && target.front() != '/' && slash != std::string::npos) {
+            target = current.substr(0, slash + 1) + target;
+        }
+        current = target;
+    }
+}
+
+std::optional<unsigned> FileSystem::mode_of(const std::string& path) {
+    struct stat status {};
+    if (::stat(path.c_str(), &status) != 0) {
+        return std::nullopt;
+    }
+    return static_cast<unsigned>(status.st_mode) & 07777u;
+}
+
+void FileSystem::set_mode(int descriptor, unsigned mode) {
+    if (::fchmod(descriptor, static_cast<mode_t>(mode)) != 0) {
+        throw_errno("cannot set the permissions");
+    }
+}
+
 FileSystem& posix_file_system() {
     static PosixFileSystem instance;
     return instance;
 }
 
-void write_file_atomically(const std::string& path, std::string_view contents,
+void write_file_atomically(const std::string& link_or_path, std::string_view contents,
                            FileSystem& file_system) {
+    // A link is written through: replacing the link itself would cut it from its target.
+    const std::string path = file_system.resolve_links(link_or_path);
+    const std::optional<unsigned> mode = file_system.mode_of(path);
     const std::size_t slash = path.rfind('/');
     const std::string directory =
         slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
@@ -271,6 +321,10 @@ void write_file_atomically(const std::string& path, std::string_view contents,
         }
     }
     try {
+        // Before the contents go in, so that a private file is never readable by others.
+        if (mode) {
+            file_system.set_mode(descriptor, *mode);
+        }
         file_system.write(descriptor, contents);
         file_system.sync(descriptor);
     } catch (...) {

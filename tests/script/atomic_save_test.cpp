@@ -1,5 +1,6 @@
-// Atomic saving: a failure injected at each step (create, write, sync, close, rename) leaves the
-// old file as it was and no temporary behind; success replaces the file.
+// Atomic saving: a failure injected at each step (create, set_mode, write, sync, close, rename)
+// leaves the old file as it was and no temporary behind; success replaces the file, keeps its
+// permissions, and writes through a symbolic link to its target.
 #include "script_checks.hpp"
 
 #include <algorithm>
@@ -8,13 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <system_error>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-enum class Step { None, Create, Write, Sync, Close, Rename, SyncDirectory };
+enum class Step { None, Create, SetMode, Write, Sync, Close, Rename, SyncDirectory };
 
 // The POSIX steps, with one of them failing (EIO) and a record of what was called.
 class FailingFileSystem final : public df::FileSystem {
@@ -25,6 +27,10 @@ public:
     int create_new(const std::string& path) override {
         step(Step::Create, "create");
         return real().create_new(path);
+    }
+    void set_mode(int descriptor, unsigned mode) override {
+        step(Step::SetMode, "set_mode");
+        real().set_mode(descriptor, mode);
     }
     void write(int descriptor, std::string_view data) override {
         step(Step::Write, "write");
@@ -110,15 +116,19 @@ TEST_CASE("An atomic save replaces the file and leaves no temporary") {
     df::write_file_atomically(target.string(), "new contents", file_system);
     CHECK(read(target) == "new contents");
     CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
-    CHECK(file_system.calls ==
-          std::vector<std::string>{"create", "write", "sync", "close", "rename", "sync_directory"});
-    // A file that did not exist is created.
-    df::write_file_atomically((folder.path / "fresh.dfs").string(), "x");
+    CHECK(file_system.calls == std::vector<std::string>{"create", "set_mode", "write", "sync",
+                                                        "close", "rename", "sync_directory"});
+    // A file that did not exist is created, and has no old mode to keep.
+    FailingFileSystem fresh_system(Step::None);
+    df::write_file_atomically((folder.path / "fresh.dfs").string(), "x", fresh_system);
     CHECK(read(folder.path / "fresh.dfs") == "x");
+    CHECK(std::find(fresh_system.calls.begin(), fresh_system.calls.end(), "set_mode") ==
+          fresh_system.calls.end());
 }
 
 TEST_CASE("A failure at any step before the rename leaves the old file and no temporary") {
-    for (Step failing : {Step::Create, Step::Write, Step::Sync, Step::Close, Step::Rename}) {
+    for (Step failing :
+         {Step::Create, Step::SetMode, Step::Write, Step::Sync, Step::Close, Step::Rename}) {
         CAPTURE(static_cast<int>(failing));
         TemporaryFolder folder;
         const fs::path target = folder.path / "scene.dfs";
@@ -158,4 +168,92 @@ TEST_CASE("save_scene_file writes a script that loads back the same display file
 TEST_CASE("A save into a folder that does not exist fails and creates nothing") {
     CHECK_THROWS_AS(df::write_file_atomically("/nonexistent-folder-dfs/x.dfs", "x"),
                     std::system_error);
+}
+
+namespace {
+
+unsigned mode_of(const fs::path& path) {
+    struct stat status {};
+    REQUIRE(::stat(path.c_str(), &status) == 0);
+    return static_cast<unsigned>(status.st_mode) & 07777u;
+}
+
+} // namespace
+
+TEST_CASE("An atomic save keeps the permissions of the file it replaces") {
+    for (const unsigned mode : {0600u, 0640u, 0755u, 0444u}) {
+        CAPTURE(mode);
+        TemporaryFolder folder;
+        const fs::path target = folder.path / "scene.dfs";
+        write(target, "old");
+        REQUIRE(::chmod(target.c_str(), static_cast<mode_t>(mode)) == 0);
+        df::write_file_atomically(target.string(), "new");
+        CHECK(read(target) == "new");
+        CHECK(mode_of(target) == mode);
+        CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
+    }
+}
+
+TEST_CASE("An atomic save gives a new file the permissions of the umask") {
+    TemporaryFolder folder;
+    const mode_t mask = ::umask(022);
+    df::write_file_atomically((folder.path / "new.dfs").string(), "x");
+    ::umask(mask);
+    CHECK(mode_of(folder.path / "new.dfs") == 0644u);
+}
+
+TEST_CASE("An atomic save through a symbolic link replaces its target and keeps the link") {
+    TemporaryFolder folder;
+    fs::create_directory(folder.path / "real");
+    const fs::path target = folder.path / "real" / "scene.dfs";
+    write(target, "old");
+    REQUIRE(::chmod(target.c_str(), 0640) == 0);
+    // a relative link, read from the link's folder, and a link to that link
+    fs::create_symlink("real/scene.dfs", folder.path / "link.dfs");
+    fs::create_symlink(folder.path / "link.dfs", folder.path / "link2.dfs");
+
+    df::write_file_atomically((folder.path / "link.dfs").string(), "new");
+    CHECK(fs::is_symlink(folder.path / "link.dfs"));
+    CHECK(fs::read_symlink(folder.path / "link.dfs") == "real/scene.dfs");
+    CHECK(read(target) == "new");
+    CHECK(mode_of(target) == 0640u);
+
+    df::write_file_atomically((folder.path / "link2.dfs").string(), "newer");
+    CHECK(fs::is_symlink(folder.path / "link2.dfs"));
+    CHECK(fs::is_symlink(folder.path / "link.dfs"));
+    CHECK(read(target) == "newer");
+    CHECK(mode_of(target) == 0640u);
+    // the temporaries were made next to the target, and are gone
+    CHECK(folder.names() == std::vector<std::string>{"link.dfs", "link2.dfs", "real"});
+    CHECK(fs::directory_iterator(folder.path / "real")->path().filename() == "scene.dfs");
+}
+
+TEST_CASE("An atomic save through a dangling symbolic link creates its target") {
+    TemporaryFolder folder;
+    fs::create_symlink("missing.dfs", folder.path / "link.dfs");
+    df::write_file_atomically((folder.path / "link.dfs").string(), "x");
+    CHECK(fs::is_symlink(folder.path / "link.dfs"));
+    CHECK(read(folder.path / "missing.dfs") == "x");
+}
+
+TEST_CASE("An atomic save through a loop of symbolic links fails and changes nothing") {
+    TemporaryFolder folder;
+    fs::create_symlink("b.dfs", folder.path / "a.dfs");
+    fs::create_symlink("a.dfs", folder.path / "b.dfs");
+    CHECK_THROWS_AS(df::write_file_atomically((folder.path / "a.dfs").string(), "x"),
+                    std::system_error);
+    CHECK(folder.names() == std::vector<std::string>{"a.dfs", "b.dfs"});
+}
+
+TEST_CASE("A failure through a symbolic link leaves the target and the link as they were") {
+    TemporaryFolder folder;
+    write(folder.path / "scene.dfs", "old");
+    fs::create_symlink("scene.dfs", folder.path / "link.dfs");
+    FailingFileSystem file_system(Step::Rename);
+    CHECK_THROWS_AS(
+        df::write_file_atomically((folder.path / "link.dfs").string(), "new", file_system),
+        std::system_error);
+    CHECK(fs::is_symlink(folder.path / "link.dfs"));
+    CHECK(read(folder.path / "scene.dfs") == "old");
+    CHECK(folder.names() == std::vector<std::string>{"link.dfs", "scene.dfs"});
 }

@@ -145,6 +145,14 @@ public:
     virtual void rename(const std::string& from, const std::string& to) = 0;
     virtual void remove(const std::string& path) = 0; // never throws
     virtual void sync_directory(const std::string& directory) = 0;
+    // The file a save of `path` replaces: path itself, or, when it is a symbolic link, the
+    // file it finally points to (a relative link read from the link's folder; at most 40
+    // links). A dangling link gives the missing target, which the save then creates.
+    // The defaults of these three are POSIX (lstat, readlink, stat, fchmod).
+    virtual std::string resolve_links(const std::string& path);
+    // The permission bits (07777) of an existing file, or nothing when there is none.
+    virtual std::optional<unsigned> mode_of(const std::string& path);
+    virtual void set_mode(int descriptor, unsigned mode);
 };
 
 // The POSIX implementation (open, write, fsync, close, rename, unlink).
@@ -154,6 +162,10 @@ FileSystem& posix_file_system();
 // and fsyncs the folder. If any step before the rename fails, path is left as it was, the
 // temporary is removed, and the error is thrown (std::system_error). A failure to sync the
 // folder after the rename is thrown too, with the new file already in place.
+// A symbolic link is written through: the file it points to is replaced (the temporary is made
+// next to that file) and the link stays. The replaced file's permission bits are kept (set on
+// the temporary before anything is written to it); a new file gets 0666 less the umask. The
+// owner is not kept (only root could): the new file belongs to the writer.
 void write_file_atomically(const std::string& path, std::string_view contents,
                            FileSystem& file_system = posix_file_system());
 
