@@ -28,7 +28,3 @@ target_link_libraries(dfview PRIVATE df::viewer CLI11::CLI11 fmt::fmt)
 df_set_warnings(dfview)
 install(TARGETS dfview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# dfstrip: frames side by side, for the README's picture (docs/images/make_demo_strip.sh).
-add_executable(dfstrip tools/dfstrip.cpp)
-target_link_libraries(dfstrip PRIVATE df::interpreter CLI11::CLI11 fmt::fmt)
-df_set_warnings(dfstrip)

@@ -12,5 +12,5 @@ cmake --build "$build" --target dfview dfstrip
 frames=$(mktemp -d)
 trap 'rm -rf "$frames"' EXIT
 "$build/viewer/dfview" --headless --frames 166 -o "$frames" >/dev/null
-"$build/viewer/dfstrip" --half docs/images/demo_strip.png \
+"$build/tools/dfstrip" --half docs/images/demo_strip.png \
   "$frames/frame_0000.png" "$frames/frame_0045.png" "$frames/frame_0090.png" "$frames/frame_0165.png"

@@ -1,5 +1,6 @@
-// dfstrip: puts PNG frames side by side into one PNG strip (for the README's picture of the
-// demo), optionally at half size (each output pixel the average of a 2x2 block).
+// dfstrip: puts PNG frames side by side into one PNG strip (the README's picture of the demo,
+// the animations of docs/gallery.md), optionally at half size (each output pixel the average of
+// a 2x2 block).
 #include <df/png.hpp>
 
 #include <CLI/CLI.hpp>
@@ -43,12 +44,17 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     bool half = false;
     int gap = 4;
+    std::uint32_t gap_color = df::colors::black.argb;
     app.add_option("OUTPUT", output, "the strip to write")->required();
     app.add_option("FRAMES", inputs, "the frames, left to right")->required();
     app.add_flag("--half", half, "scale each frame to half its size");
     app.add_option("--gap", gap, "pixels between frames")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    // Frames on a black background need another colour between them to be told apart.
+    app.add_option("--gap-color", gap_color, "the colour between frames, 0xAARRGGBB")
+        ->type_name("0xAARRGGBB")
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try {
         std::vector<df::Framebuffer> frames;
@@ -61,7 +67,7 @@ int main(int argc, char** argv) {
             width += f.width();
             height = std::max(height, f.height());
         }
-        df::Framebuffer strip(width, height, df::colors::black);
+        df::Framebuffer strip(width, height, df::Color{gap_color});
         int left = 0;
         for (const df::Framebuffer& f : frames) {
             for (int r = 0; r < f.height(); ++r) {
