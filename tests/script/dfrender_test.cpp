@@ -1,6 +1,8 @@
 // dfrender end to end: the built binary run on scripts in a scratch folder, its exit status
 // (0 success, 1 script error, 2 usage error), --check, --table, --list, --save (rendering the
-// saved scene gives the same pixels), frames written with a pattern, --time, --size, stdin.
+// saved scene gives the same pixels), frames written with a pattern, --time, --size, stdin;
+// and the PNGs it writes for example scenes compared with tests/golden/dfrender/.
+#include "golden.hpp"
 #include "script_checks.hpp"
 
 #include <df/interpreter.hpp>
@@ -242,4 +244,66 @@ TEST_CASE("dfrender: a frame sequence writes one file per frame command") {
     CHECK(df::read_png((folder / "f1.png").string()) == df::read_png((folder / "f2.png").string()));
     CHECK(!(df::read_png((folder / "f0.png").string()) ==
             df::read_png((folder / "f1.png").string())));
+}
+
+namespace {
+
+const fs::path source_dir = DF_SOURCE_DIR;
+
+std::string quoted(const fs::path& path) {
+    return "'" + path.string() + "'";
+}
+
+// The PNG dfrender wrote must be the golden tests/golden/dfrender/<name>.png.
+void check_png_golden(const fs::path& png, const std::string& name) {
+    REQUIRE(fs::exists(png));
+    df::test::check_golden("dfrender/" + name, df::read_png(png.string()));
+}
+
+} // namespace
+
+TEST_CASE("dfrender golden: a static scene, also read from standard input") {
+    Folder folder;
+    const fs::path scene = source_dir / "examples/scenes/transformations.dfs";
+    REQUIRE(dfrender(folder, quoted(scene) + " -o static.png").status == 0);
+    check_png_golden(folder / "static.png", "transformations");
+    REQUIRE(dfrender(folder, "- -o stdin.png < " + quoted(scene)).status == 0);
+    check_png_golden(folder / "stdin.png", "transformations");
+}
+
+TEST_CASE("dfrender golden: --time renders a keyframed scene at that time") {
+    Folder folder;
+    const fs::path scene = source_dir / "examples/scenes/rotating_wheel.dfs";
+    REQUIRE(dfrender(folder, quoted(scene) + " --time 1.5 -o wheel.png").status == 0);
+    check_png_golden(folder / "wheel.png", "rotating_wheel-t1.5");
+}
+
+TEST_CASE("dfrender golden: a pattern writes each frame of a frame sequence") {
+    Folder folder;
+    const fs::path scene = source_dir / "tests/script/scenes/frame_sequence.dfs";
+    REQUIRE(dfrender(folder, quoted(scene) + " -o 'out/frame-%04d.png'").status == 0);
+    for (int i = 0; i < 3; ++i) {
+        CAPTURE(i);
+        const std::string name = fmt::format("frame-{:04}", i);
+        check_png_golden(folder / "out" / (name + ".png"), "frame_sequence-" + name);
+    }
+    CHECK(!fs::exists(folder / "out" / "frame-0003.png"));
+}
+
+TEST_CASE("dfrender golden: --size maps the window onto a frame of the new size") {
+    Folder folder;
+    const fs::path scene = source_dir / "examples/scenes/lines_quadrants.dfs";
+    REQUIRE(dfrender(folder, quoted(scene) + " --size 400x300 -o small.png").status == 0);
+    check_png_golden(folder / "small.png", "lines_quadrants-400x300");
+}
+
+TEST_CASE("dfrender golden: a scene saved with --save renders as the original, keyframes too") {
+    Folder folder;
+    const fs::path scene = source_dir / "examples/scenes/sunrise_sunset.dfs";
+    REQUIRE(
+        dfrender(folder, quoted(scene) + " --save saved.dfs --time 8.5 -o original.png").status ==
+        0);
+    check_png_golden(folder / "original.png", "sunrise_sunset-t8.5");
+    REQUIRE(dfrender(folder, "saved.dfs --time 8.5 -o saved.png").status == 0);
+    check_png_golden(folder / "saved.png", "sunrise_sunset-t8.5");
 }
