@@ -113,6 +113,30 @@ void memmove_what_follows(benchmark::State& state) {
 }
 BENCHMARK(memmove_what_follows)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// N one-line segments deleted oldest first: the worst order for compaction, since every
+// delete shifts all the rows after it (what a hostile script of create/delete lines does).
+void delete_all_oldest_first(benchmark::State& state) {
+    const auto n = state.range(0);
+    for (auto _ : state) {
+        state.PauseTiming();
+        df::DisplayFile file;
+        for (std::int64_t i = 1; i <= n; ++i) {
+            file.create_segment(i);
+            file.line({1, 1});
+            file.close_segment();
+        }
+        state.ResumeTiming();
+        for (std::int64_t i = 1; i <= n; ++i) {
+            file.delete_segment(i);
+        }
+        benchmark::DoNotOptimize(file.free_index());
+    }
+    state.counters["per_delete"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(n),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(delete_all_oldest_first)->Arg(10'000)->Arg(40'000)->Unit(benchmark::kMillisecond);
+
 void rename_segment(benchmark::State& state) {
     df::DisplayFile file;
     for (int s = 1; s <= 1000; ++s) {

@@ -269,6 +269,9 @@ int main(int argc, char** argv) {
     app.add_option("--max-instructions", limits.display_file.max_instructions,
                    "most instructions in the display file (2^28)")
         ->type_name("N");
+    app.add_option("--max-segments", limits.display_file.max_segments,
+                   "most segments in the display file (65536)")
+        ->type_name("N");
     app.add_option("--max-points", limits.display_file.max_points_per_primitive,
                    "most vertices of one primitive (2^24)")
         ->type_name("N");

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <utility>
 
@@ -78,7 +79,14 @@ DisplayFile::DisplayFile() : DisplayFile(Limits{}) {}
 
 DisplayFile::DisplayFile(Limits limits) : limits_(limits) {
     rows_.push_back(Segment{});
-    index_.emplace(unnamed_segment, 0);
+    order_.push_back(next_order_);
+    index_.emplace(unnamed_segment, next_order_++);
+}
+
+std::size_t DisplayFile::position_of(std::uint64_t order) const {
+    const auto found = std::lower_bound(order_.begin(), order_.end(), order);
+    assert(found != order_.end() && *found == order);
+    return static_cast<std::size_t>(found - order_.begin());
 }
 
 // ---- segment operations -----------------------------------------------------------------
@@ -93,16 +101,24 @@ void DisplayFile::create_segment(SegmentName name) {
     if (contains(name)) {
         fail(ErrorCode::NameExists, "Segment name already exists in name list");
     }
+    if (rows_.size() - 1 >= limits_.max_segments) {
+        fail(ErrorCode::LimitExceeded,
+             fmt::format("Display file has too many segments ({})", limits_.max_segments));
+    }
     if (rows_.size() == rows_.capacity()) {
         rows_.reserve(2 * rows_.size() + 8); // may throw; nothing changed yet
     }
-    index_.emplace(name, rows_.size());
+    if (order_.size() == order_.capacity()) {
+        order_.reserve(2 * order_.size() + 8);
+    }
+    index_.emplace(name, next_order_);
     Segment row;
     row.name = name;
     row.start = store_.size();
     row.values_start = values_.size();
     row.text_start = text_.size();
     rows_.push_back(row); // cannot throw: reserved
+    order_.push_back(next_order_++);
     open_ = name;
     current_ = AttributeState{};
     touch(rows_.back());
@@ -114,15 +130,20 @@ void DisplayFile::close_segment() {
     }
     // Seed CLOSE-SEGMENT steps 2-5: drop whatever segment 0 held and start a fresh, empty
     // segment 0 at the next free position, which is after the segment just closed.
-    const std::size_t zero = index_.at(unnamed_segment);
+    std::uint64_t& zero_order = index_.at(unnamed_segment);
+    const std::size_t zero = position_of(zero_order);
     remove_contents(zero);
     std::rotate(rows_.begin() + static_cast<std::ptrdiff_t>(zero),
                 rows_.begin() + static_cast<std::ptrdiff_t>(zero) + 1, rows_.end());
+    // The keys of the rows that moved down stay as they are (still increasing); segment 0
+    // takes a new, largest key at the end.
+    order_.erase(order_.begin() + static_cast<std::ptrdiff_t>(zero));
+    order_.push_back(next_order_); // cannot throw: the erase made room
+    zero_order = next_order_++;
     Segment& fresh = rows_.back();
     fresh.start = store_.size();
     fresh.values_start = values_.size();
     fresh.text_start = text_.size();
-    reindex_from(zero);
     open_.reset();
     current_ = AttributeState{};
     touch(fresh);
@@ -139,11 +160,11 @@ void DisplayFile::delete_segment(SegmentName name) {
     if (found == index_.end()) {
         fail(ErrorCode::NoSuchSegment, "Segment does not exist");
     }
-    const std::size_t position = found->second;
+    const std::size_t position = position_of(found->second);
     remove_contents(position); // seed steps 4-7: shift what follows, lower their starts
     rows_.erase(rows_.begin() + static_cast<std::ptrdiff_t>(position));
+    order_.erase(order_.begin() + static_cast<std::ptrdiff_t>(position));
     index_.erase(found);
-    reindex_from(position);
     revision_ = next_revision();
 }
 
@@ -162,8 +183,9 @@ void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
         fail(ErrorCode::NameExists, "Segment name already exists");
     }
     // The table row moves to the new name; the instructions stay where they are.
-    const std::size_t position = found->second;
-    index_.emplace(new_name, position); // may throw; nothing changed yet
+    const std::uint64_t order = found->second;
+    const std::size_t position = position_of(order);
+    index_.emplace(new_name, order); // may throw; nothing changed yet
     index_.erase(old_name);
     Segment& row = rows_[position];
     row.name = new_name;
@@ -171,7 +193,7 @@ void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
 }
 
 void DisplayFile::new_frame() {
-    const std::size_t zero = index_.at(unnamed_segment);
+    const std::size_t zero = position_of(index_.at(unnamed_segment));
     remove_contents(zero);
     if (!open_) {
         current_ = AttributeState{};
@@ -204,12 +226,6 @@ void DisplayFile::remove_contents(std::size_t position) {
     touch(row);
 }
 
-void DisplayFile::reindex_from(std::size_t position) {
-    for (std::size_t i = position; i < rows_.size(); ++i) {
-        index_.find(rows_[i].name)->second = i;
-    }
-}
-
 // ---- segment attributes -----------------------------------------------------------------
 
 Segment& DisplayFile::settable_row(SegmentName name) {
@@ -220,7 +236,7 @@ Segment& DisplayFile::settable_row(SegmentName name) {
     if (found == index_.end()) {
         fail(ErrorCode::NoSuchSegment, "Segment does not exist");
     }
-    return rows_[found->second];
+    return rows_[position_of(found->second)];
 }
 
 void DisplayFile::set_visibility(SegmentName name, Visibility visibility) {
@@ -587,7 +603,7 @@ std::optional<Segment> DisplayFile::segment(SegmentName name) const {
     if (found == index_.end()) {
         return std::nullopt;
     }
-    return rows_[found->second];
+    return rows_[position_of(found->second)];
 }
 
 SegmentView DisplayFile::view(SegmentName name) const {
@@ -595,7 +611,7 @@ SegmentView DisplayFile::view(SegmentName name) const {
     if (found == index_.end()) {
         fail(ErrorCode::NoSuchSegment, "Segment does not exist");
     }
-    return view(rows_[found->second]);
+    return view(rows_[position_of(found->second)]);
 }
 
 SegmentView DisplayFile::view(const Segment& row) const {

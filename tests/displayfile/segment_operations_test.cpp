@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using df::ErrorCode;
 using df_test::require_fails_unchanged;
@@ -96,6 +97,56 @@ TEST_CASE("create with an existing name fails with NameExists") {
     require_fails_unchanged(
         file, [](df::DisplayFile& f) { f.create_segment(2); }, ErrorCode::NameExists,
         "Segment name already exists in name list");
+}
+
+TEST_CASE("create past Limits::max_segments fails with LimitExceeded; segment 0 is not counted") {
+    df::Limits limits;
+    limits.max_segments = 2;
+    df::DisplayFile file(limits);
+    file.line({1, 1}); // into segment 0
+    file.create_segment(1);
+    file.close_segment();
+    file.create_segment(2);
+    file.close_segment();
+    require_fails_unchanged(
+        file, [](df::DisplayFile& f) { f.create_segment(3); }, ErrorCode::LimitExceeded,
+        "Display file has too many segments (2)");
+    file.delete_segment(1);
+    file.create_segment(3); // room again after a delete
+    CHECK(file.contains(3));
+}
+
+TEST_CASE(
+    "Segments stay findable by name through long sequences of create, close, rename and delete") {
+    // Rows are found by a key that only grows along the table; check every name after each step.
+    df::DisplayFile file;
+    std::vector<df::SegmentName> live;
+    df::SegmentName next = 1;
+    for (int step = 0; step < 600; ++step) {
+        if (step % 3 != 2 || live.empty()) {
+            file.create_segment(next);
+            file.line({static_cast<double>(next), 1});
+            file.close_segment();
+            live.push_back(next++);
+        } else if (step % 2 == 0) {
+            const std::size_t victim = static_cast<std::size_t>(step) % live.size();
+            file.delete_segment(live[victim]);
+            live.erase(live.begin() + static_cast<std::ptrdiff_t>(victim));
+        } else {
+            const std::size_t which = static_cast<std::size_t>(step) % live.size();
+            file.rename_segment(live[which], 10000 + next);
+            live[which] = 10000 + next++;
+        }
+        const auto rows = file.segments();
+        REQUIRE(rows.size() == live.size() + 1);
+        for (const df::SegmentName name : live) {
+            const auto row = file.segment(name);
+            REQUIRE(row.has_value());
+            CHECK(row->name == name);
+            CHECK(file.view(name).segment->name == name);
+        }
+        CHECK(rows.back().name == df::unnamed_segment);
+    }
 }
 
 TEST_CASE("close with no named segment open fails with NoSegmentOpen") {

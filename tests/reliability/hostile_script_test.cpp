@@ -110,6 +110,7 @@ TEST_CASE("Hostile scripts: deeply repeated commands stop at their limits",
     limits.max_keyframes = 500;
     limits.display_file.max_instructions = 2000;
     limits.display_file.max_points_per_primitive = 1000;
+    limits.display_file.max_segments = 100;
 
     std::string frames = "dfs 1\n";
     for (int i = 0; i < 1001; ++i) {
@@ -127,7 +128,12 @@ TEST_CASE("Hostile scripts: deeply repeated commands stop at their limits",
     for (int i = 0; i < 1001; ++i) {
         polygon += " " + std::to_string(i) + " " + std::to_string(i % 7);
     }
-    check({{"1001 frame commands", frames,
+    std::string segments = "dfs 1\n";
+    for (int i = 1; i <= 101; ++i) {
+        segments += "create " + std::to_string(i) + "\nclose\n";
+    }
+    check({{"101 segments", segments, "202:1: error: Display file has too many segments (100)"},
+           {"1001 frame commands", frames,
             "1002:1: error: more than 1000 frames (ScriptLimits::max_frames)"},
            {"501 keyframes", keys,
             "504:1: error: more than 500 keyframes (ScriptLimits::max_keyframes)"},
@@ -135,6 +141,12 @@ TEST_CASE("Hostile scripts: deeply repeated commands stop at their limits",
            {"a polygon of 1001 points", polygon + "\n",
             "2:1: error: polygon has more than 1000 points"}},
           limits);
+}
+
+TEST_CASE("Hostile scripts: scripts may hold 65536 segments, programs 2^20",
+          "[reliability][hostile][script]") {
+    CHECK(df::ScriptLimits{}.display_file.max_segments == 65536);
+    CHECK(df::Limits{}.max_segments == std::size_t{1} << 20);
 }
 
 TEST_CASE("Hostile scripts: a script over the size limit is refused before it is parsed",

@@ -60,6 +60,9 @@ struct SegmentView {
 // Limits a display file enforces (LimitExceeded when passed); raise them for big scenes.
 struct Limits {
     std::size_t max_instructions = std::size_t{1} << 28;
+    // Named segments (segment 0 not counted). A delete shifts the table rows after it (the
+    // seed's compaction), so a delete costs O(segments); this bounds it, and the table's memory.
+    std::size_t max_segments = std::size_t{1} << 20;
     std::size_t max_points_per_primitive = std::size_t{1} << 24;
     std::size_t max_text_length = std::size_t{1} << 20;
     std::uint32_t max_line_width = 4096;
@@ -149,7 +152,7 @@ private:
     Segment& settable_row(SegmentName name);
     void touch(Segment& row);
     void remove_contents(std::size_t position);
-    void reindex_from(std::size_t position);
+    std::size_t position_of(std::uint64_t order) const;
     void append(const Instruction& instruction);
     // Appends values to the pool and op (with op.*field referring to them) to the store, or
     // neither.
@@ -163,8 +166,14 @@ private:
     std::vector<Instruction> store_;
     std::vector<double> values_;
     std::string text_;
-    std::vector<Segment> rows_;                          // store order
-    std::unordered_map<SegmentName, std::size_t> index_; // name → position in rows_
+    std::vector<Segment> rows_; // store order
+    // A key per row, strictly increasing along rows_: a row only ever joins at the end
+    // (create, close) and leaves (delete), so the keys stay sorted and the index maps a name to
+    // its row's key, found by binary search. A delete then needs no re-indexing of the rows
+    // after it (it was O(segments) hash updates per delete).
+    std::vector<std::uint64_t> order_;
+    std::uint64_t next_order_ = 0;
+    std::unordered_map<SegmentName, std::uint64_t> index_; // name → its row's key in order_
     std::optional<SegmentName> open_;
     AttributeState current_; // of the receiving segment
     std::uint64_t revision_ = 0;

@@ -97,13 +97,22 @@ struct Scene {
 // The resources a script may ask for. Passing one is an error of the script (a diagnostic),
 // not an out-of-memory kill or a hang; raise them for big scenes. Parsing keeps every command,
 // so a script costs up to about 20 times its size in memory.
+constexpr Limits script_display_file_limits() {
+    Limits limits;
+    limits.max_segments = std::size_t{1} << 16;
+    return limits;
+}
+
 struct ScriptLimits {
     std::size_t max_bytes = std::size_t{16} << 20;    // the script's text (16 MiB)
     std::size_t max_keyframes = std::size_t{1} << 16; // `key` and `keyvisible` commands
     // `frame` commands, or the frames a keyframed animation plays (duration · fps + 1): what
     // dfrender writes. 100000 frames is 55 minutes at 30 fps.
     std::size_t max_frames = 100000;
-    Limits display_file; // the scene's display file: instructions, vertices, text, widths
+    // The scene's display file: instructions, vertices, text, widths, segments. Scripts get
+    // fewer segments than programs (65536, not 2^20): a script of create/delete lines costs
+    // O(segments) per delete, and this keeps the worst 16 MiB script to seconds, not hours.
+    Limits display_file = script_display_file_limits();
 };
 
 // Parses and runs a script into a fresh scene. Throws ScriptError with every diagnostic (and
