@@ -7,6 +7,7 @@
 #include <df/framebuffer.hpp>
 #include <df/view.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -42,6 +43,25 @@ void render(const DisplayFile& file, const View& view, PixelView target);
 
 // Renders into frame.back() and swaps, so that frame.front() shows the new picture.
 void render_frame(const DisplayFile& file, const View& view, Frame& frame);
+
+// Where playback stands inside a segment: the attribute state and the pen (with the line
+// pattern's phase), so that the instructions after that point can be drawn on their own.
+struct PlaybackState {
+    AttributeState attributes{};
+    Point pen{};
+    int pattern_phase = 0;
+    friend bool operator==(const PlaybackState&, const PlaybackState&) = default;
+};
+
+// Draws instructions [first, last) of segment `name` into target exactly as render() draws
+// them at their place in the segment, without clearing target first: for immediate-mode front
+// ends (BGI) that draw only what was added since the last frame. `state` must hold the
+// playback state after instructions [0, first) (a default PlaybackState for first = 0) and is
+// left holding the state after `last`. The range is clamped to the segment; the segment is
+// drawn whatever its visibility, through its image transformation, without highlighting.
+// Never throws (an unknown segment draws nothing); never writes outside target.
+void render_range(const DisplayFile& file, const View& view, SegmentName name, std::size_t first,
+                  std::size_t last, PlaybackState& state, PixelView target);
 
 // The top-most visible, detectable segment with a primitive within `aperture` pixels of the
 // device point (pixel coordinates, origin bottom-left), and that primitive's pick id.

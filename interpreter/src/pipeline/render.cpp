@@ -222,6 +222,33 @@ void render(const DisplayFile& file, const View& view, PixelView target) {
     pipeline::draw_segments(file, view.background, *space, order, frame, space->clip_pixels);
 }
 
+void render_range(const DisplayFile& file, const View& view, SegmentName name, std::size_t first,
+                  std::size_t last, PlaybackState& state, PixelView target) {
+    const auto row = file.segment(name);
+    if (!row || first >= last || first >= row->size) {
+        return;
+    }
+    View fitted = view;
+    fitted.width = std::min(std::max(0, view.width), target.width);
+    fitted.height = std::min(std::max(0, view.height), target.height);
+    // With nothing drawable (a degenerate window, an empty frame) the range is still walked,
+    // into an empty clip box, so that the state after it is right.
+    const auto space = pipeline::device_space(fitted);
+    const PixelView frame{target.pixels, fitted.width, fitted.height, target.stride};
+    const raster::DeviceBox nothing{0, 0, -1, -1};
+    raster::Canvas canvas(frame, space && fitted.width > 0 && fitted.height > 0 ? space->clip_pixels
+                                                                                : nothing);
+    const clip::ClipRect clip_rect = space ? space->clip_rect : clip::ClipRect{0, 0, 0, 0};
+    pipeline::RasterSink sink(canvas, clip_rect);
+    const SegmentView segment = file.view(*row);
+    const Transform2D to_device =
+        (space ? space->window_to_device : Transform2D{}) * row->attributes.transform;
+    pipeline::SegmentWalker walker(segment, to_device, view.background, clip_rect, sink);
+    walker.resume(state);
+    walker.walk(first, last);
+    state = walker.playback();
+}
+
 void render_frame(const DisplayFile& file, const View& view, Frame& frame) {
     render(file, view, frame.back());
     frame.swap();

@@ -17,6 +17,7 @@
 #include "raster/line.hpp"
 
 #include <df/display_file.hpp>
+#include <df/interpreter.hpp>
 #include <df/transform.hpp>
 
 #include <algorithm>
@@ -86,6 +87,21 @@ public:
             std::visit(*this, instruction);
         }
     }
+
+    // Instructions [first, last) only (clamped to the segment), from the playback state
+    // set by resume() (render_range: drawing what was added since the last frame).
+    void walk(std::size_t first, std::size_t last) {
+        last = std::min(last, view_.instructions.size());
+        for (std::size_t i = first; i < last; ++i) {
+            std::visit(*this, view_.instructions[i]);
+        }
+    }
+    void resume(const PlaybackState& playback) {
+        state_ = playback.attributes;
+        pen_ = playback.pen;
+        phase_ = playback.pattern_phase;
+    }
+    PlaybackState playback() const { return PlaybackState{state_, pen_, phase_}; }
 
     const AttributeState& state() const { return state_; }
 
