@@ -29,6 +29,7 @@ add_subdirectory(script)
 if(DF_BUILD_VIEWER)
   add_subdirectory(viewer) # after script/: dfview loads .dfs scenes through df::script
 endif()
+add_subdirectory(bgi) # Borland graphics.h on the display file (needs SDL2 for its window)
 
 if(DF_BUILD_TESTS)
   enable_testing()
