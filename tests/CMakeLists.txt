@@ -119,3 +119,62 @@ if(DF_BUILD_VIEWER)
     message(STATUS "Xlib not found: the viewer's real-window test is not built")
   endif()
 endif()
+
+# BGI (bgi/): the unit tests per BGI function, headless (label bgi); every tests/bgi/*_test.cpp
+# belongs to bgi_tests.
+file(GLOB bgi_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bgi/*_test.cpp)
+add_executable(bgi_tests ${bgi_test_sources})
+target_link_libraries(bgi_tests PRIVATE df::bgi Catch2::Catch2WithMain fmt::fmt)
+target_include_directories(bgi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+  ${PROJECT_SOURCE_DIR}/interpreter/src ${PROJECT_SOURCE_DIR}/bgi/src)
+target_compile_definitions(bgi_tests PRIVATE
+  DF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+df_set_warnings(bgi_tests)
+catch_discover_tests(bgi_tests TEST_PREFIX "bgi_tests: "
+  PROPERTIES LABELS bgi ENVIRONMENT "DFBGI_HEADLESS=1")
+
+# BGI programs in C: one defining its own circle and random links and runs; caps and the end
+# of the scripted keys end a program that would run forever, with its last frame written; with
+# no display and not headless a program says to set DFBGI_HEADLESS and exits with status 3.
+enable_language(C)
+foreach(program override_program forever_program)
+  add_executable(bgi_${program} bgi/link/${program}.c)
+  target_link_libraries(bgi_${program} PRIVATE df::bgi)
+  set_target_properties(bgi_${program} PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
+endforeach()
+add_test(NAME "bgi: a program defining its own circle and random links and runs"
+         COMMAND bgi_override_program)
+add_test(NAME "bgi: the time cap ends an endless animation with its last frame written"
+         COMMAND sh -c "rm -f bgi_time_cap.png && \"$0\" && test -s bgi_time_cap.png"
+                 $<TARGET_FILE:bgi_forever_program>)
+add_test(NAME "bgi: the frame cap ends an endless animation"
+         COMMAND bgi_forever_program)
+add_test(NAME "bgi: getch with no scripted key left ends the run with its last frame written"
+         COMMAND sh -c "rm -f bgi_keys_end.png && \"$0\" key && test -s bgi_keys_end.png"
+                 $<TARGET_FILE:bgi_forever_program>)
+add_test(NAME "bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
+         COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u DFBGI_HEADLESS \"$0\"; test $? -eq 3"
+                 $<TARGET_FILE:bgi_forever_program>)
+add_test(NAME "bgi: DFBGI_FRAMES writes every presented frame"
+         COMMAND sh -c "rm -rf bgi_frames && mkdir bgi_frames && \"$0\" && test -s bgi_frames/frame-0004.png && test ! -e bgi_frames/frame-0005.png"
+                 $<TARGET_FILE:bgi_forever_program>)
+set_tests_properties(
+  "bgi: a program defining its own circle and random links and runs"
+  "bgi: the time cap ends an endless animation with its last frame written"
+  "bgi: the frame cap ends an endless animation"
+  "bgi: getch with no scripted key left ends the run with its last frame written"
+  "bgi: DFBGI_FRAMES writes every presented frame"
+  PROPERTIES LABELS bgi ENVIRONMENT "DFBGI_HEADLESS=1")
+set_tests_properties("bgi: the time cap ends an endless animation with its last frame written"
+  PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_MS=2000;DFBGI_OUTPUT=bgi_time_cap.png"
+             PASS_REGULAR_EXPRESSION "time cap is reached")
+set_tests_properties("bgi: the frame cap ends an endless animation"
+  PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=30"
+             PASS_REGULAR_EXPRESSION "frame cap is reached")
+set_tests_properties("bgi: getch with no scripted key left ends the run with its last frame written"
+  PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_KEYS=ab{WAIT:100}c;DFBGI_OUTPUT=bgi_keys_end.png"
+             PASS_REGULAR_EXPRESSION "no scripted key is left")
+set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
+  PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
+set_tests_properties("bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
+  PROPERTIES LABELS bgi PASS_REGULAR_EXPRESSION "DFBGI_HEADLESS=1")

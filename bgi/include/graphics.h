@@ -161,17 +161,24 @@ enum EGA_COLORS {
 
 /* WinBGIm RGB colours: COLOR(r, g, b) is 0x03000000 | b << 16 | g << 8 | r (a Windows COLORREF
  * with a flag), usable wherever a colour index is. */
+#ifdef __cplusplus
+#define DFBGI_UINT_(v) static_cast<unsigned>(v)
+#define DFBGI_INT_(v) static_cast<int>(v)
+#else
+#define DFBGI_UINT_(v) ((unsigned)(v))
+#define DFBGI_INT_(v) ((int)(v))
+#endif
 #define COLOR(r, g, b)                                                                             \
-    ((int)(0x03000000u | (((unsigned)(b)&0xFFu) << 16) | (((unsigned)(g)&0xFFu) << 8) |            \
-           ((unsigned)(r)&0xFFu)))
+    DFBGI_INT_(0x03000000u | ((DFBGI_UINT_(b) & 0xFFu) << 16) | ((DFBGI_UINT_(g) & 0xFFu) << 8) |  \
+               (DFBGI_UINT_(r) & 0xFFu))
 #ifndef RGB
 #define RGB(r, g, b) COLOR(r, g, b)
 #endif
 #define IS_BGI_COLOR(v) (((v) >= 0) && ((v) < 16))
-#define IS_RGB_COLOR(v) (((unsigned)(v)&0x03000000u) == 0x03000000u)
-#define RED_VALUE(v) ((int)((unsigned)converttorgb(v) & 0xFFu))
-#define GREEN_VALUE(v) ((int)(((unsigned)converttorgb(v) >> 8) & 0xFFu))
-#define BLUE_VALUE(v) ((int)(((unsigned)converttorgb(v) >> 16) & 0xFFu))
+#define IS_RGB_COLOR(v) ((DFBGI_UINT_(v) & 0x03000000u) == 0x03000000u)
+#define RED_VALUE(v) DFBGI_INT_(DFBGI_UINT_(converttorgb(v)) & 0xFFu)
+#define GREEN_VALUE(v) DFBGI_INT_((DFBGI_UINT_(converttorgb(v)) >> 8) & 0xFFu)
+#define BLUE_VALUE(v) DFBGI_INT_((DFBGI_UINT_(converttorgb(v)) >> 16) & 0xFFu)
 
 /* ---- line styles and widths --------------------------------------------------------------- */
 enum line_styles {
@@ -374,9 +381,11 @@ int kbhit(void);
 void delay(unsigned ms);
 /* Borland's int random(int n) (0 … n-1) clashes with glibc's long random(void), so random is a
  * macro for dfbgi_random; a program that defines its own random(int) defines dfbgi_random
- * instead, which overrides the library's (weak) one. randomize() seeds it from the time. */
+ * instead, which overrides the library's (weak) one. The macro is variadic so that other
+ * functions named random (random(a, b) in a C++ library) still compile, under the new name.
+ * randomize() seeds it from the time. */
 #ifndef random
-#define random(n) dfbgi_random(n)
+#define random(...) dfbgi_random(__VA_ARGS__)
 #endif
 #ifndef randomize
 #define randomize() dfbgi_randomize()
