@@ -47,3 +47,8 @@ if(DF_BUILD_TESTS)
   df_set_warnings(bench_workloads_tests)
   catch_discover_tests(bench_workloads_tests TEST_PREFIX "bench_workloads_tests: ")
 endif()
+
+# bench_bgi drives the BGI library (graphics.h) as a lab program would.
+if(TARGET bench_bgi)
+  target_link_libraries(bench_bgi PRIVATE df::bgi)
+endif()
