@@ -178,3 +178,18 @@ set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
 set_tests_properties("bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
   PROPERTIES LABELS bgi PASS_REGULAR_EXPRESSION "DFBGI_HEADLESS=1")
+
+# The named-segment animation in docs/bgi.md is compiled, run headless, and shown as it is.
+add_executable(doc_example_bgi ${PROJECT_SOURCE_DIR}/docs/examples/bgi_segments_example.c)
+target_link_libraries(doc_example_bgi PRIVATE df::bgi)
+add_test(NAME "docs: the BGI named-segment example runs headless"
+         COMMAND sh -c "rm -f bgi_doc_example.png && \"$0\" && test -s bgi_doc_example.png"
+                 $<TARGET_FILE:doc_example_bgi>)
+set_tests_properties("docs: the BGI named-segment example runs headless" PROPERTIES LABELS bgi
+  ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_OUTPUT=bgi_doc_example.png")
+add_test(NAME "docs: bgi.md shows docs/examples/bgi_segments_example.c as it is"
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/bgi.md
+                 -DPROGRAM=${PROJECT_SOURCE_DIR}/docs/examples/bgi_segments_example.c
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bgi/doc_example.cmake)
+set_tests_properties("docs: bgi.md shows docs/examples/bgi_segments_example.c as it is"
+  PROPERTIES LABELS bgi)
