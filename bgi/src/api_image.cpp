@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 
 namespace {
@@ -30,8 +31,12 @@ DFBGI_WEAK unsigned getpixel(int x, int y) {
 }
 
 DFBGI_WEAK unsigned imagesize(int left, int top, int right, int bottom) {
-    const auto w = static_cast<unsigned long long>(std::abs(right - left)) + 1;
-    const auto h = static_cast<unsigned long long>(std::abs(bottom - top)) + 1;
+    const auto w = static_cast<unsigned long long>(
+                       std::llabs(static_cast<long long>(right) - static_cast<long long>(left))) +
+                   1;
+    const auto h = static_cast<unsigned long long>(
+                       std::llabs(static_cast<long long>(bottom) - static_cast<long long>(top))) +
+                   1;
     if (w > 65535 || h > 65535) {
         return 0xFFFFFFFFu;
     }

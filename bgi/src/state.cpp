@@ -515,12 +515,11 @@ void State::clear_device() {
         return;
     }
     flush();
-    if (receiving_ == unnamed_segment || file.open_segment()) {
-        file.new_frame();
-        if (receiving_ == unnamed_segment) {
-            drawn_ = 0;
-            playback_ = {};
-        }
+    // Segment 0 is emptied (also while a named segment is open: that one stays).
+    file.new_frame();
+    if (receiving_ == unnamed_segment) {
+        drawn_ = 0;
+        playback_ = {};
     }
     base_[static_cast<std::size_t>(active_page)].reset();
     cp_x = cp_y = 0;
