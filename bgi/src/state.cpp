@@ -798,6 +798,9 @@ int State::getch() {
             advance_ms(at > virtual_ms_ ? at - virtual_ms_ : 0);
         } else if (window_) {
             window_->wait(10);
+            if (settings_.max_ms != 0 && now_ms() >= settings_.max_ms) {
+                end_run(0, "dfbgi: the time cap is reached (DFBGI_MAX_MS); the run ends");
+            }
         } else {
             return -1; // no window and not headless: the terminal (handled by the caller)
         }
