@@ -26,13 +26,17 @@ namespace {
 
 class RasterSink {
 public:
-    RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect)
-        : canvas_(canvas), clip_rect_(clip_rect) {}
+    RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect, LinePath line_path)
+        : canvas_(canvas), clip_rect_(clip_rect), line_path_(line_path) {}
 
     void pick_id(std::int32_t) {}
 
     void polyline(std::span<const Point> points, raster::PolylineClosure closure,
                   const raster::Stroke& stroke, int& phase) {
+        if (line_path_ == LinePath::Reference) {
+            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
+            return;
+        }
         raster::stroke_polyline(canvas_, points, closure, stroke, phase);
     }
 
@@ -151,6 +155,7 @@ public:
 private:
     raster::Canvas& canvas_;
     clip::ClipRect clip_rect_;
+    LinePath line_path_;
     clip::ClippedPolygon clipped_;
     clip::ClippedPolygon scratch_;
 };
@@ -175,18 +180,19 @@ void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
 
 void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
                    std::span<const Segment* const> order, PixelView frame,
-                   const raster::DeviceBox& pixels) {
+                   const raster::DeviceBox& pixels, LinePath line_path) {
     raster::Canvas canvas(frame, intersect(pixels, space.clip_pixels));
     if (canvas.clip().empty()) {
         return;
     }
     // Polygons are clipped to the whole clip region whatever part is drawn, so that any
     // partition of the frame (bands, damaged rectangles) gives the same pixels.
-    RasterSink sink(canvas, space.clip_rect);
+    RasterSink sink(canvas, space.clip_rect, line_path);
+    WalkBuffers buffers;
     for (const Segment* row : order) {
         const Transform2D to_device = space.window_to_device * row->attributes.transform;
         const SegmentView segment = file.view(*row);
-        SegmentWalker walker(segment, to_device, background, space.clip_rect, sink);
+        SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
         walker.walk();
         if (row->attributes.highlighting == Highlighting::On) {
             draw_highlight(canvas, bounds_of(segment, to_device, space, background));

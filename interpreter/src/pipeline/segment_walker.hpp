@@ -71,6 +71,13 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 //   pick_id(std::int32_t)   // the pick id of the primitives that follow
 enum class Filled : std::uint8_t { No, Yes };
 
+// Scratch space for device points, kept by a caller that walks many segments so that a walk
+// allocates only while the largest primitive grows.
+struct WalkBuffers {
+    std::vector<Point> points;
+    std::vector<Point> curve;
+};
+
 template <class Sink>
 class SegmentWalker {
 public:
@@ -78,8 +85,15 @@ public:
     // are skipped before any flattening.
     SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
                   const clip::ClipRect& visible, Sink& sink)
+        : SegmentWalker(view, to_device, background, visible, sink, own_buffers_) {}
+    SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
+                  const clip::ClipRect& visible, Sink& sink, WalkBuffers& buffers)
         : view_(view), to_device_(to_device), background_(background), visible_(visible),
-          sink_(sink) {}
+          sink_(sink), points_(buffers.points), curve_(buffers.curve), device_pen_(device(pen_)) {
+        update_stroke();
+    }
+    SegmentWalker(const SegmentWalker&) = delete;
+    SegmentWalker& operator=(const SegmentWalker&) = delete;
 
     void walk() {
         for (const Instruction& instruction : view_.instructions) {
@@ -90,18 +104,28 @@ public:
     const AttributeState& state() const { return state_; }
 
     // ---- attributes -----------------------------------------------------------------------
-    void operator()(const op::SetColor& o) { state_.color = o.color; }
+    void operator()(const op::SetColor& o) {
+        state_.color = o.color;
+        stroke_.color = o.color;
+    }
     void operator()(const op::SetLineStyle& o) {
         state_.line_style = o.style;
         state_.line_pattern = o.pattern;
+        update_stroke();
     }
-    void operator()(const op::SetLineWidth& o) { state_.line_width = o.width; }
+    void operator()(const op::SetLineWidth& o) {
+        state_.line_width = o.width;
+        update_stroke();
+    }
     void operator()(const op::SetFill& o) {
         state_.fill_style = o.style;
         state_.fill_color = o.color;
         state_.fill_pattern = o.pattern;
     }
-    void operator()(const op::SetLineAlgorithm& o) { state_.line_algorithm = o.algorithm; }
+    void operator()(const op::SetLineAlgorithm& o) {
+        state_.line_algorithm = o.algorithm;
+        update_stroke();
+    }
     void operator()(const op::SetTextSize& o) { state_.text_size = o.scale; }
     void operator()(const op::SetTextDirection& o) { state_.text_direction = o.direction; }
     void operator()(const op::SetMarker& o) { state_.marker = o.type; }
@@ -113,14 +137,15 @@ public:
     // ---- primitives -----------------------------------------------------------------------
     void operator()(const op::Move& o) {
         pen_ = o.to;
+        device_pen_ = device(o.to);
         phase_ = 0;
     }
     void operator()(const op::Line& o) {
         // Consecutive lines from the pen form a polyline: the pattern runs on across them.
-        const Point ends[2] = {device(pen_), device(o.to)};
-        const raster::Stroke s = stroke();
-        sink_.polyline(ends, raster::PolylineClosure::Open, s, phase_);
+        const Point ends[2] = {device_pen_, device(o.to)};
+        sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
         pen_ = o.to;
+        device_pen_ = ends[1];
     }
     void operator()(const op::Dot& o) { sink_.dot(device(o.at), state_.color); }
     void operator()(const op::Polyline& o) {
@@ -269,9 +294,11 @@ private:
                y1 >= visible_.ymin - pad && y0 <= visible_.ymax + pad;
     }
 
-    raster::Stroke stroke() const {
-        return raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
-                              static_cast<int>(state_.line_width), state_.line_algorithm};
+    const raster::Stroke& stroke() const { return stroke_; }
+    void update_stroke() {
+        stroke_ =
+            raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
+                           static_cast<int>(state_.line_width), state_.line_algorithm};
     }
 
     std::optional<raster::Paint> fill_paint() const {
@@ -386,16 +413,19 @@ private:
                        line, phase);
     }
 
+    WalkBuffers own_buffers_; // used unless the caller lends its own
     const SegmentView& view_;
     Transform2D to_device_;
     Color background_;
     clip::ClipRect visible_;
     Sink& sink_;
+    std::vector<Point>& points_;
+    std::vector<Point>& curve_;
     AttributeState state_{};
+    raster::Stroke stroke_; // of state_, kept up to date by the attribute instructions
     Point pen_{};
+    Point device_pen_; // device(pen_)
     int phase_ = 0;
-    std::vector<Point> points_;
-    std::vector<Point> curve_;
 };
 
 } // namespace df::pipeline

@@ -301,9 +301,11 @@ private:
 
 class MaskWriter {
 public:
+    // An empty box (however far its corners are apart) is an empty mask.
     explicit MaskWriter(DeviceBox box)
-        : box_(box), columns_(box.x1 - box.x0 + 1),
-          cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(box.y1 - box.y0 + 1),
+        : box_(box.empty() ? DeviceBox{} : box), columns_(box_.x1 - box_.x0 + 1),
+          cells_(static_cast<std::size_t>(columns_) *
+                     static_cast<std::size_t>(box_.y1 - box_.y0 + 1),
                  0) {}
 
     const DeviceBox& box() const { return box_; }
@@ -597,6 +599,145 @@ std::int64_t solid_thin_line(Canvas& canvas, Point a, Point b, Color color,
     return plan.length;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The fast path for opaque, solid, 1-pixel polylines: each point converted to its pixel once,
+// and a segment whose two end pixels lie in the clip box walked straight on the memory with no
+// step range. Drawing a pixel twice in one opaque colour changes nothing, so such a segment is
+// walked whole even where stroke_segments leaves out a shared vertex; every other segment takes
+// stroke_segments' own steps, and the pattern index is carried on by its rules.
+
+struct VertexPixel {
+    std::int64_t x = 0;
+    std::int64_t y = 0;
+    bool exact = false;  // finite and within exact_coordinate_limit
+    bool inside = false; // and in the clip box
+};
+
+VertexPixel vertex_of(Point p, const DeviceBox& clip) {
+    VertexPixel v;
+    v.exact = within_exact_limit(p); // false for NaN and infinities
+    if (v.exact) {
+        v.x = floor_to_int64(p.x);
+        v.y = floor_to_int64(p.y);
+        v.inside = inside(clip, v.x, v.y);
+    }
+    return v;
+}
+
+// The walk from pixel a to pixel b (both in the clip box) in one opaque colour, every step.
+void opaque_segment(std::uint32_t* top, std::ptrdiff_t stride, int height, const VertexPixel& a,
+                    const VertexPixel& b, LineAlgorithm algorithm, std::uint32_t value) {
+    const std::int64_t dx = b.x - a.x;
+    const std::int64_t dy = b.y - a.y;
+    const std::int64_t adx = dx < 0 ? -dx : dx;
+    const std::int64_t ady = dy < 0 ? -dy : dy;
+    const std::ptrdiff_t x_delta = dx < 0 ? -1 : 1;
+    const std::ptrdiff_t y_delta = dy < 0 ? stride : -stride; // memory rows run downwards
+    std::uint32_t* p = top + (height - 1 - a.y) * stride + a.x;
+    if (ady == 0) {
+        fill_pixels(dx < 0 ? p - adx : p, static_cast<int>(adx) + 1, value);
+        return;
+    }
+    const bool x_major = adx >= ady;
+    const std::int64_t steps = x_major ? adx : ady;
+    const std::int64_t rise = x_major ? ady : adx;
+    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
+    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
+    // line_walk's tie rule: Bresenham away from a when a has the smaller major coordinate,
+    // DDA when a has the smaller minor coordinate.
+    const bool major_up = (x_major ? dx : dy) > 0;
+    const bool minor_up = (x_major ? dy : dx) > 0;
+    const bool away = algorithm == LineAlgorithm::Bresenham ? major_up : minor_up;
+    const std::int64_t two_rise = 2 * rise;
+    const std::int64_t two_steps = 2 * steps;
+    std::int64_t decision = (away ? steps : steps - 1) - two_steps;
+    for (std::int64_t count = steps + 1; count > 0; --count) {
+        *p = value;
+        decision += two_rise;
+        const std::int64_t step = ~(decision >> 63); // all ones when decision >= 0
+        p += major_delta + (minor_delta & step);
+        decision -= two_steps & step;
+    }
+}
+
+void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                        const Stroke& stroke, std::int64_t& index) {
+    const DeviceBox& clip = canvas.clip();
+    if (clip.empty()) {
+        // Nothing to draw; the pattern index still runs on.
+        const Shape shape(stroke);
+        MaskWriter nothing(DeviceBox{});
+        stroke_segments(nothing, points, closure, shape, index);
+        return;
+    }
+    const std::uint32_t value = stroke.color.argb;
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const top = canvas.row(canvas.height() - 1);
+    const int height = canvas.height();
+    const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
+    const Shape shape(stroke);
+    CanvasWriter writer(canvas, stroke.color);
+
+    const std::size_t count = points.size();
+    const bool closed = closure == PolylineClosure::Closed;
+    const std::size_t segments = closed ? count : count - 1;
+    bool first_finite = false;
+    bool previous_finite = false;
+    const VertexPixel first = vertex_of(points[0], clip);
+    VertexPixel a = first;
+    for (std::size_t i = 0; i < segments; ++i) {
+        const VertexPixel b = i + 1 < count ? vertex_of(points[i + 1], clip) : first;
+        const bool last_segment = i + 1 == segments;
+        std::int64_t length = 0;
+        std::int64_t skip_first = previous_finite ? 1 : 0;
+        std::int64_t skip_last = 0;
+        if (a.exact && b.exact) {
+            if (i == 0) {
+                first_finite = true;
+            }
+            skip_last = closed && last_segment && first_finite ? 1 : 0;
+            const std::int64_t adx = b.x > a.x ? b.x - a.x : a.x - b.x;
+            const std::int64_t ady = b.y > a.y ? b.y - a.y : a.y - b.y;
+            length = std::max(adx, ady);
+            if (a.inside && b.inside) {
+                opaque_segment(top, stride, height, a, b, stroke.algorithm, value);
+            } else if (std::max(a.x, b.x) >= clip.x0 && std::min(a.x, b.x) <= clip.x1 &&
+                       std::max(a.y, b.y) >= clip.y0 && std::min(a.y, b.y) <= clip.y1) {
+                const LineWalk w = line_walk(a.x, a.y, b.x, b.y, stroke.algorithm);
+                StepRange range = steps_inside(w, box);
+                range.first = std::max(range.first, skip_first);
+                range.last = std::min(range.last, w.steps - skip_last);
+                if (!range.empty()) {
+                    draw_thin(canvas, w, range, stroke.color, 0xFFFF);
+                }
+            }
+        } else {
+            const SegmentPlan plan =
+                plan_segment(points[i], points[(i + 1) % count], stroke.algorithm);
+            if (plan.kind == SegmentKind::NotFinite) {
+                previous_finite = false;
+                a = b;
+                continue;
+            }
+            if (i == 0) {
+                first_finite = true;
+            }
+            skip_last = closed && last_segment && first_finite ? 1 : 0;
+            const std::int64_t base = index - skip_first;
+            if (plan.kind == SegmentKind::Walk) {
+                draw_walk(writer, plan.walk, {skip_first, plan.walk.steps - skip_last},
+                          base + plan.start_index, shape);
+            }
+            length = plan.length;
+        }
+        // stroke_segments' rule for the index after the segment's last pixel.
+        const std::int64_t base = index - skip_first;
+        index = (base + std::max(length - skip_last, skip_first - 1) + 1) & 15;
+        previous_finite = true;
+        a = b;
+    }
+}
+
 } // namespace
 
 void draw_line(Canvas& canvas, Point a, Point b, Color color, LineAlgorithm algorithm) {
@@ -627,6 +768,30 @@ void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& ph
 
 void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                      const Stroke& stroke, int& phase) {
+    if (points.empty()) {
+        return;
+    }
+    if (points.size() == 1) {
+        stroke_line(canvas, points[0], points[0], stroke, phase);
+        return;
+    }
+    const bool thin_solid = stroke.mask == 0xFFFF && stroke.width <= 1;
+    if (thin_solid && points.size() == 2 && closure == PolylineClosure::Open) {
+        phase = static_cast<int>(normalized_phase(phase)); // as the reference leaves it
+        stroke_line(canvas, points[0], points[1], stroke, phase);
+        return;
+    }
+    if (thin_solid && stroke.color.opaque()) {
+        std::int64_t index = normalized_phase(phase);
+        stroke_thin_opaque(canvas, points, closure, stroke, index);
+        phase = static_cast<int>(index);
+        return;
+    }
+    stroke_polyline_reference(canvas, points, closure, stroke, phase);
+}
+
+void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
+                               PolylineClosure closure, const Stroke& stroke, int& phase) {
     if (points.empty()) {
         return;
     }

@@ -231,4 +231,12 @@ void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& ph
 void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                      const Stroke& stroke, int& phase);
 
+// stroke_polyline by its general path alone: every segment planned as a clipped step range and
+// written through the pattern and width machinery. The same pixels and phase; stroke_polyline
+// takes shorter paths for solid 1-pixel strokes (one line; opaque polylines, whose segments
+// inside the clip box are walked straight on the memory), and the differential tests hold
+// them to this one.
+void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
+                               PolylineClosure closure, const Stroke& stroke, int& phase);
+
 } // namespace df::raster

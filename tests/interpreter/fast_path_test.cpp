@@ -1,0 +1,234 @@
+// Differential tests of the fast paths: each draws exactly the pixels (and leaves exactly the
+// pattern phase) of the plain reference path on random inputs from fixed seeds.
+#include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
+#include "raster/line.hpp"
+
+#include <df/display_file.hpp>
+#include <df/framebuffer.hpp>
+#include <df/transform.hpp>
+#include <df/view.hpp>
+
+#include "splitmix64.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+using df::Color;
+using df::Framebuffer;
+using df::LineAlgorithm;
+using df::Point;
+using df::raster::Canvas;
+using df::raster::DeviceBox;
+using df::raster::PolylineClosure;
+using df::raster::Stroke;
+
+namespace {
+
+using SplitMix64 = df_test::SplitMix64;
+
+constexpr int width = 64;
+constexpr int height = 48;
+
+// Mostly points near the canvas (some exactly on pixel corners), now and then one far away,
+// beyond the exact range, infinite or NaN.
+Point random_point(SplitMix64& random) {
+    const int kind = random.range(0, 99);
+    if (kind < 70) {
+        return {random.uniform(-8, width + 8), random.uniform(-8, height + 8)};
+    }
+    if (kind < 85) {
+        return {static_cast<double>(random.range(-2, width + 2)),
+                static_cast<double>(random.range(-2, height + 2))};
+    }
+    if (kind < 92) {
+        return {random.uniform(-1e6, 1e6), random.uniform(-1e6, 1e6)};
+    }
+    if (kind < 95) {
+        return {random.uniform(-1e13, 1e13), random.uniform(-1e13, 1e13)};
+    }
+    if (kind < 97) {
+        return {std::numeric_limits<double>::infinity(), 3.0};
+    }
+    return {std::numeric_limits<double>::quiet_NaN(), 3.0};
+}
+
+// As random_point, finite (a display file holds only finite coordinates).
+Point random_finite_point(SplitMix64& random) {
+    const Point p = random_point(random);
+    return std::isfinite(p.x) && std::isfinite(p.y) ? p : Point{1e15, -3.0};
+}
+
+Color random_color(SplitMix64& random) {
+    const auto rgb = static_cast<std::uint32_t>(random.next() & 0xFFFFFFu);
+    // One in eight translucent, so the dispatch to the reference path is exercised too.
+    const std::uint32_t alpha = random.range(0, 7) == 0 ? 0x80u : 0xFFu;
+    return Color{(alpha << 24) | rgb};
+}
+
+DeviceBox random_clip(SplitMix64& random) {
+    switch (random.range(0, 3)) {
+    case 0:
+        return {0, 0, width - 1, height - 1};
+    case 1:
+        return {};
+    default: {
+        const int x0 = random.range(-4, width);
+        const int y0 = random.range(-4, height);
+        return {x0, y0, random.range(x0 - 1, width + 4), random.range(y0 - 1, height + 4)};
+    }
+    }
+}
+
+// A background with a different value in every pixel, so that a pixel written twice by a
+// translucent stroke, or once in the wrong place, shows.
+Framebuffer background() {
+    Framebuffer fb(width, height);
+    SplitMix64 random{99};
+    for (int r = 0; r < height; ++r) {
+        for (int x = 0; x < width; ++x) {
+            fb.view().at(x, r) = 0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF);
+        }
+    }
+    return fb;
+}
+
+} // namespace
+
+TEST_CASE("stroke_polyline's fast paths draw the reference path's pixels and leave its phase") {
+    const std::uint64_t seed = 20240601;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const auto count = static_cast<std::size_t>(random.range(0, 3) == 0 ? random.range(1, 3)
+                                                                            : random.range(2, 40));
+        std::vector<Point> points(count);
+        for (Point& p : points) {
+            p = random_point(random);
+        }
+        if (count > 2 && random.range(0, 3) == 0) {
+            points.back() = points.front(); // closed by repeating the first point, as W6 is
+        }
+        const auto closure = random.range(0, 1) ? PolylineClosure::Closed : PolylineClosure::Open;
+        Stroke stroke;
+        stroke.color = random_color(random);
+        // Mostly the solid 1-pixel strokes the fast paths take; some that must not take them.
+        stroke.mask = random.range(0, 7) == 0 ? std::uint16_t{0xF0F0} : std::uint16_t{0xFFFF};
+        stroke.width = random.range(0, 7) == 0 ? 2 : random.range(0, 1);
+        stroke.algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        const DeviceBox clip = random_clip(random);
+        const int phase = random.range(-20, 20);
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        int fast_phase = phase;
+        df::raster::stroke_polyline(fast_canvas, points, closure, stroke, fast_phase);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        int reference_phase = phase;
+        df::raster::stroke_polyline_reference(reference_canvas, points, closure, stroke,
+                                              reference_phase);
+
+        CAPTURE(seed, i, count, closure == PolylineClosure::Closed, stroke.color.argb, stroke.mask,
+                stroke.width, phase, clip.x0, clip.y0, clip.x1, clip.y1);
+        REQUIRE(fast == reference);
+        REQUIRE(fast_phase == reference_phase);
+    }
+}
+
+namespace {
+
+// A display file of random segments: lines from the pen, polylines, rectangles and outlined
+// polygons, with the line style, width, algorithm and colour changing between them, each segment
+// under a random transform.
+df::DisplayFile random_scene(SplitMix64& random) {
+    df::DisplayFile file;
+    const int segments = random.range(1, 6);
+    for (int s = 1; s <= segments; ++s) {
+        file.create_segment(static_cast<df::SegmentName>(s));
+        const int count = random.range(1, 12);
+        for (int k = 0; k < count; ++k) {
+            switch (random.range(0, 9)) {
+            case 0:
+                file.set_line_style(random.range(0, 3) ? df::LineStyle::Solid
+                                                       : df::LineStyle::Dashed);
+                break;
+            case 1:
+                file.set_line_width(random.range(0, 4) ? 1u : 3u);
+                break;
+            case 2:
+                file.set_line_algorithm(random.range(0, 1) ? LineAlgorithm::Bresenham
+                                                           : LineAlgorithm::Dda);
+                break;
+            case 3:
+                file.set_color(random_color(random));
+                break;
+            case 4:
+                file.move(random_finite_point(random));
+                break;
+            case 5:
+            case 6:
+                file.line(random_finite_point(random));
+                break;
+            case 7: {
+                std::vector<Point> points(static_cast<std::size_t>(random.range(2, 30)));
+                for (Point& p : points) {
+                    p = random_finite_point(random);
+                }
+                if (random.range(0, 1)) {
+                    points.back() = points.front();
+                }
+                if (points.size() < 3 || random.range(0, 1)) {
+                    file.polyline(points);
+                } else {
+                    file.set_fill(df::FillStyle::Empty, df::colors::red);
+                    file.polygon(points);
+                }
+                break;
+            }
+            default:
+                file.rect(random_finite_point(random), random_finite_point(random));
+                break;
+            }
+        }
+        file.close_segment();
+        const auto t =
+            df::Transform2D::translate(random.uniform(-20, 20), random.uniform(-20, 20)) *
+            df::Transform2D::rotate(random.range(0, 1) ? random.uniform(0, 360) : 0.0) *
+            df::Transform2D::scale(random.uniform(0.5, 2), random.uniform(0.5, 2));
+        file.set_transform(static_cast<df::SegmentName>(s), t);
+    }
+    return file;
+}
+
+} // namespace
+
+TEST_CASE("The pipeline draws the same pixels with the line fast paths as with the reference") {
+    const std::uint64_t seed = 6;
+    SplitMix64 random{seed};
+    for (int i = 0; i < 1500; ++i) {
+        const df::DisplayFile file = random_scene(random);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        const auto space = df::pipeline::device_space(view);
+        REQUIRE(space);
+        const auto order = df::pipeline::drawing_order(file);
+        const DeviceBox pixels = random_clip(random);
+        const Framebuffer start = background();
+        Framebuffer fast = start;
+        df::pipeline::draw_segments(file, view.background, *space, order, fast.view(), pixels,
+                                    df::pipeline::LinePath::Fast);
+        Framebuffer reference = start;
+        df::pipeline::draw_segments(file, view.background, *space, order, reference.view(), pixels,
+                                    df::pipeline::LinePath::Reference);
+        CAPTURE(seed, i, pixels.x0, pixels.y0, pixels.x1, pixels.y1);
+        REQUIRE(fast == reference);
+    }
+}
