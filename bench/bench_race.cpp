@@ -28,8 +28,8 @@ using df::bench::Workload;
 using df::bench::WorkloadId;
 using df::bench::WorkloadSize;
 
-constexpr std::string_view all_implementations[] = {"ours", "textbook", "cairo", "cairo-aa",
-                                                    "sdl2"};
+constexpr std::string_view all_implementations[] = {"ours",  "ours-2t",  "textbook",
+                                                    "cairo", "cairo-aa", "sdl2"};
 
 struct Options {
     int runs = 7;
@@ -46,10 +46,11 @@ void print_usage() {
         "[--check]\n"
         "  --runs N   timed runs per implementation after one warm-up run (default 7)\n"
         "  --only     workloads among W1 W1c W2 W3 W4o W4f W5c W5r W6 W7 (default all)\n"
-        "  --impl     implementations among ours textbook cairo cairo-aa sdl2 (default "
+        "  --impl     implementations among ours ours-2t textbook cairo cairo-aa sdl2 (default "
         "all)\n"
         "  --quick    the first 1 % of each workload (W6/W7: 100 objects): a smoke test\n"
-        "  --check    exit 1 unless ours and textbook draw identical pixels, ours and cairo\n"
+        "  --check    exit 1 unless ours, ours-2t and textbook draw identical pixels, ours and "
+        "cairo\n"
         "             differ in at most 0.5 % of the frame on the fills (W3, W4f, W5r)\n"
         "             and every W7 incremental picture of ours equals a full redraw\n");
 }
@@ -130,7 +131,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
 
 std::unique_ptr<Painter> make_painter(std::string_view name) {
     if (name == "ours") {
-        return df::bench::make_our_painter();
+        return df::bench::make_our_painter(1);
+    }
+    if (name == "ours-2t") {
+        return df::bench::make_our_painter(2);
     }
     if (name == "textbook") {
         return df::bench::make_textbook_painter();
@@ -403,7 +407,7 @@ bool agreement_holds(const std::vector<Row>& rows) {
             row.id == WorkloadId::W3 || row.id == WorkloadId::W4f || row.id == WorkloadId::W5r;
         for (const Agreement& a : row.agreement) {
             const double share = static_cast<double>(a.differing) / frame_pixels;
-            if ((a.peer == "textbook" && a.differing != 0) ||
+            if (((a.peer == "textbook" || a.peer == "ours-2t") && a.differing != 0) ||
                 (a.peer == "cairo" && fill && share > 0.005)) {
                 fmt::print(stderr, "bench_race --check: {} differs from ours in {} pixels on {}\n",
                            a.peer, a.differing, df::bench::workload_name(row.id));
@@ -411,7 +415,7 @@ bool agreement_holds(const std::vector<Row>& rows) {
             }
         }
         for (const Agreement& a : row.incremental) {
-            if (a.peer == "ours" && a.differing != 0) {
+            if ((a.peer == "ours" || a.peer == "ours-2t") && a.differing != 0) {
                 fmt::print(stderr,
                            "bench_race --check: our incremental {} picture differs from "
                            "a full redraw in {} pixels\n",

@@ -45,7 +45,8 @@ public:
     virtual std::string note() const { return {}; }
 };
 
-std::unique_ptr<Painter> make_our_painter();
+// threads: 1 ("ours") or more ("ours-2t" for 2), see our_painter.cpp.
+std::unique_ptr<Painter> make_our_painter(unsigned threads);
 std::unique_ptr<Painter> make_textbook_painter();
 enum class CairoAntialias : std::uint8_t { None, Default };
 std::unique_ptr<Painter> make_cairo_painter(CairoAntialias antialias);

@@ -13,8 +13,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -32,19 +34,19 @@ namespace {
 
 using SplitMix64 = df_test::SplitMix64;
 
-constexpr int width = 64;
-constexpr int height = 48;
+constexpr int canvas_width = 64;
+constexpr int canvas_height = 48;
 
 // Mostly points near the canvas (some exactly on pixel corners), now and then one far away,
 // beyond the exact range, infinite or NaN.
 Point random_point(SplitMix64& random) {
     const int kind = random.range(0, 99);
     if (kind < 70) {
-        return {random.uniform(-8, width + 8), random.uniform(-8, height + 8)};
+        return {random.uniform(-8, canvas_width + 8), random.uniform(-8, canvas_height + 8)};
     }
     if (kind < 85) {
-        return {static_cast<double>(random.range(-2, width + 2)),
-                static_cast<double>(random.range(-2, height + 2))};
+        return {static_cast<double>(random.range(-2, canvas_width + 2)),
+                static_cast<double>(random.range(-2, canvas_height + 2))};
     }
     if (kind < 92) {
         return {random.uniform(-1e6, 1e6), random.uniform(-1e6, 1e6)};
@@ -74,13 +76,14 @@ Color random_color(SplitMix64& random) {
 DeviceBox random_clip(SplitMix64& random) {
     switch (random.range(0, 3)) {
     case 0:
-        return {0, 0, width - 1, height - 1};
+        return {0, 0, canvas_width - 1, canvas_height - 1};
     case 1:
         return {};
     default: {
-        const int x0 = random.range(-4, width);
-        const int y0 = random.range(-4, height);
-        return {x0, y0, random.range(x0 - 1, width + 4), random.range(y0 - 1, height + 4)};
+        const int x0 = random.range(-4, canvas_width);
+        const int y0 = random.range(-4, canvas_height);
+        return {x0, y0, random.range(x0 - 1, canvas_width + 4),
+                random.range(y0 - 1, canvas_height + 4)};
     }
     }
 }
@@ -88,10 +91,10 @@ DeviceBox random_clip(SplitMix64& random) {
 // A background with a different value in every pixel, so that a pixel written twice by a
 // translucent stroke, or once in the wrong place, shows.
 Framebuffer background() {
-    Framebuffer fb(width, height);
+    Framebuffer fb(canvas_width, canvas_height);
     SplitMix64 random{99};
-    for (int r = 0; r < height; ++r) {
-        for (int x = 0; x < width; ++x) {
+    for (int r = 0; r < canvas_height; ++r) {
+        for (int x = 0; x < canvas_width; ++x) {
             fb.view().at(x, r) = 0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF);
         }
     }
@@ -139,6 +142,100 @@ TEST_CASE("stroke_polyline's fast paths draw the reference path's pixels and lea
                 stroke.width, phase, clip.x0, clip.y0, clip.x1, clip.y1);
         REQUIRE(fast == reference);
         REQUIRE(fast_phase == reference_phase);
+    }
+}
+
+namespace {
+
+// Whether opaque_walk_memory from pixel (x0, y0) of a width x height buffer (device y up) over
+// (dx, dy) writes the pixels of the line walker, each set to `value` (the walk writes exactly
+// one pixel per major step, so finding every walker pixel set means the walk is exact).
+bool walks_like_the_walker(std::vector<std::uint32_t>& buffer, int width, int height, int x0,
+                           int y0, int dx, int dy, LineAlgorithm algorithm, std::uint32_t value) {
+    std::uint32_t* const start =
+        buffer.data() + static_cast<std::ptrdiff_t>(height - 1 - y0) * width + x0;
+    df::raster::opaque_walk_memory(start, width, dx, dy, algorithm, value);
+    bool same = true;
+    const auto check = [&](int x, int y) {
+        same = same &&
+               buffer[static_cast<std::size_t>(height - 1 - y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)] == value;
+    };
+    if (algorithm == LineAlgorithm::Bresenham) {
+        df::raster::bresenham_line(x0, y0, x0 + dx, y0 + dy, check);
+    } else {
+        df::raster::dda_line(x0, y0, x0 + dx, y0 + dy, check);
+    }
+    return same;
+}
+
+} // namespace
+
+TEST_CASE("The fixed-point walk of opaque lines is the Bresenham and DDA walk, short and long") {
+    std::uint32_t value = 1;
+    {
+        // Every line of up to 40 steps in every direction.
+        constexpr int size = 81;
+        std::vector<std::uint32_t> buffer(size * size, 0);
+        for (const auto algorithm : {LineAlgorithm::Bresenham, LineAlgorithm::Dda}) {
+            for (int dy = -40; dy <= 40; ++dy) {
+                for (int dx = -40; dx <= 40; ++dx) {
+                    CAPTURE(dx, dy, algorithm == LineAlgorithm::Dda);
+                    REQUIRE(walks_like_the_walker(buffer, size, size, 40, 40, dx, dy, algorithm,
+                                                  ++value));
+                }
+            }
+        }
+    }
+    // Long lines, up to the largest frame: as many pixels as fit in 8 M.
+    const std::uint64_t seed = 16384;
+    SplitMix64 random{seed};
+    std::vector<std::uint32_t> buffer;
+    for (int i = 0; i < 60; ++i) {
+        const int steps = random.range(1000, df::max_frame_dimension - 1);
+        const int rise = random.range(0, std::min(steps, 8'000'000 / (steps + 1) - 1));
+        const bool x_major = random.range(0, 1) == 1;
+        const int dx = (x_major ? steps : rise) * (random.range(0, 1) ? 1 : -1);
+        const int dy = (x_major ? rise : steps) * (random.range(0, 1) ? 1 : -1);
+        const int width = std::abs(dx) + 1;
+        const int height = std::abs(dy) + 1;
+        buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        CAPTURE(seed, i, dx, dy, algorithm == LineAlgorithm::Dda);
+        REQUIRE(walks_like_the_walker(buffer, width, height, dx < 0 ? width - 1 : 0,
+                                      dy < 0 ? height - 1 : 0, dx, dy, algorithm, ++value));
+    }
+}
+
+TEST_CASE("OpaqueLines draws the reference path's pixels and leaves its phase") {
+    const std::uint64_t seed = 17;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const DeviceBox clip = random_clip(random);
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::OpaqueLines lines(fast_canvas);
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        // A few lines on one OpaqueLines, as a segment draws them.
+        for (int k = 0; k < 4; ++k) {
+            const Point ends[2] = {random_point(random), random_point(random)};
+            const Color color{0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF)};
+            const auto algorithm =
+                random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+            const int phase = random.range(-20, 20);
+            int fast_phase = phase;
+            lines.line(ends[0], ends[1], color.argb, algorithm, fast_phase);
+            int reference_phase = phase;
+            df::raster::stroke_polyline_reference(reference_canvas, ends, PolylineClosure::Open,
+                                                  Stroke{color, 0xFFFF, 1, algorithm},
+                                                  reference_phase);
+            CAPTURE(seed, i, k, ends[0].x, ends[0].y, ends[1].x, ends[1].y, phase, clip.x0, clip.y0,
+                    clip.x1, clip.y1);
+            REQUIRE(fast == reference);
+            REQUIRE(fast_phase == reference_phase);
+        }
     }
 }
 
@@ -215,8 +312,8 @@ TEST_CASE("The pipeline draws the same pixels with the line fast paths as with t
     for (int i = 0; i < 1500; ++i) {
         const df::DisplayFile file = random_scene(random);
         df::View view;
-        view.width = width;
-        view.height = height;
+        view.width = canvas_width;
+        view.height = canvas_height;
         const auto space = df::pipeline::device_space(view);
         REQUIRE(space);
         const auto order = df::pipeline::drawing_order(file);

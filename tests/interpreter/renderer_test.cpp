@@ -75,7 +75,8 @@ df::View view_of(int width, int height) {
 TEST_CASE("A banded multi-threaded full frame equals the single-threaded render") {
     std::mt19937_64 rng(31);
     df::Renderer renderer(df::RenderOptions{4, df::Incremental::Off});
-    for (int i = 0; i < 40; ++i) {
+    // Each band draws only the segments whose cached bounds meet it: highlighted ones too.
+    for (int i = 0; i < 200; ++i) {
         df::DisplayFile file;
         for (int s = 1; s <= 6; ++s) {
             file.create_segment(s);
@@ -84,6 +85,9 @@ TEST_CASE("A banded multi-threaded full frame equals the single-threaded render"
             file.set_transform(
                 s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360), {80, 60}));
             file.set_priority(s, static_cast<double>(rng() % 3) / 2);
+            if (rng() % 4 == 0) {
+                file.set_highlighting(s, df::Highlighting::On);
+            }
         }
         df::View view = view_of(160, 120);
         if (i % 3 == 0) {

@@ -27,7 +27,7 @@ namespace {
 class RasterSink {
 public:
     RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect, LinePath line_path)
-        : canvas_(canvas), clip_rect_(clip_rect), line_path_(line_path) {}
+        : canvas_(canvas), lines_(canvas), clip_rect_(clip_rect), line_path_(line_path) {}
 
     void pick_id(std::int32_t) {}
 
@@ -35,6 +35,12 @@ public:
                   const raster::Stroke& stroke, int& phase) {
         if (line_path_ == LinePath::Reference) {
             raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
+            return;
+        }
+        // The line instruction's case, where the per-line set-up is what counts.
+        if (points.size() == 2 && closure == raster::PolylineClosure::Open &&
+            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+            lines_.line(points[0], points[1], stroke.color.argb, stroke.algorithm, phase);
             return;
         }
         raster::stroke_polyline(canvas_, points, closure, stroke, phase);
@@ -154,6 +160,7 @@ public:
 
 private:
     raster::Canvas& canvas_;
+    raster::OpaqueLines lines_;
     clip::ClipRect clip_rect_;
     LinePath line_path_;
     clip::ClippedPolygon clipped_;

@@ -5,6 +5,7 @@
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "raster/canvas.hpp"
 
 #include <df/renderer.hpp>
 
@@ -204,26 +205,66 @@ struct Renderer::Impl {
         return e;
     }
 
+    // A full redraw. In parallel, the frame is cut into bands and each band draws only the
+    // segments whose cached bounds meet it (`bounds` runs parallel to `order`); the bands are
+    // taken by the threads from a shared counter, so a thread that finishes early takes more.
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
-                   std::span<const Segment* const> order, PixelView target, bool parallel) {
-        const unsigned bands = parallel ? pool.threads() * 2 : 1;
+                   std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
+                   PixelView target, bool parallel) {
+        const unsigned bands = parallel ? pool.threads() * bands_per_thread : 1;
         const int height = target.height;
         stats.threads = parallel ? pool.threads() : 1;
+        band_orders.resize(bands);
+        std::atomic<std::size_t> walks{0};
         pool.run(bands, [&](unsigned band) {
             // Device rows [y0, y1] of this band; memory rows are filled with the background.
             const int y0 = static_cast<int>(static_cast<long long>(height) * band / bands);
             const int y1 =
                 static_cast<int>(static_cast<long long>(height) * (band + 1) / bands) - 1;
             for (int y = y0; y <= y1; ++y) {
-                std::fill_n(target.row(height - 1 - y), target.width, view.background.argb);
+                raster::fill_pixels(target.row(height - 1 - y), target.width, view.background.argb);
             }
-            pipeline::draw_segments(file, view.background, space, order, target,
+            if (!parallel) {
+                pipeline::draw_segments(file, view.background, space, order, target,
+                                        DeviceBox{0, y0, target.width - 1, y1});
+                walks += order.size();
+                return;
+            }
+            std::vector<const Segment*>& mine = band_orders[band];
+            mine.clear();
+            for (std::size_t i = 0; i < order.size(); ++i) {
+                if (bounds[i].y1 >= y0 && bounds[i].y0 <= y1 && !bounds[i].empty()) {
+                    mine.push_back(order[i]);
+                }
+            }
+            pipeline::draw_segments(file, view.background, space, mine, target,
                                     DeviceBox{0, y0, target.width - 1, y1});
+            walks += mine.size();
         });
         stats.full = true;
         stats.damaged_rects = 0;
         stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
-        stats.segments_drawn = order.size() * (parallel ? bands : 1);
+        stats.segments_drawn = walks.load();
+    }
+
+    // Bands per thread: more than one, so that uneven bands even out, and small enough (a
+    // 1920-pixel-wide band of 1080 / 8 rows is 1 MB) to stay in a core's cache while drawn.
+    static constexpr unsigned bands_per_thread = 4;
+    std::vector<std::vector<const Segment*>> band_orders;
+    std::vector<DeviceBox> order_bounds;
+
+    // The cached bounds of the segments in order (filling the cache where it is stale), and
+    // whether any holds a raster operation.
+    bool bounds_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                         const View& view, std::span<const Segment* const> order) {
+        bool whole = false;
+        order_bounds.clear();
+        for (const Segment* row : order) {
+            const CacheEntry& e = entry(file, space, view, *row);
+            order_bounds.push_back(to_box(e.bounds));
+            whole = whole || e.raster_operation;
+        }
+        return whole;
     }
 };
 
@@ -254,11 +295,8 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
         return;
     }
     const auto order = pipeline::drawing_order(file);
-    bool whole = false;
-    for (const Segment* row : order) {
-        whole = whole || s.entry(file, *space, view, *row).raster_operation;
-    }
-    s.draw_full(file, view, *space, order, target.view(), !whole);
+    const bool whole = s.bounds_in_order(file, *space, view, order);
+    s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
 }
 
 DeviceBounds Renderer::bounds(const DisplayFile& file, const View& view, SegmentName name) {
@@ -295,7 +333,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     }
     const auto order = pipeline::drawing_order(file);
     bool whole = false;
-    for (const Segment& row : file.segments()) {
+    const std::span<const Segment> rows = file.segments();
+    now.segments.reserve(rows.size());
+    for (const Segment& row : rows) {
         SegmentState state{row.name, row.revision, DeviceBox{}};
         if (row.attributes.visibility == Visibility::Visible && row.size > 0) {
             const Impl::CacheEntry& e = s.entry(file, *space, view, row);
@@ -303,6 +343,11 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             whole = whole || e.raster_operation;
         }
         now.segments.push_back(state);
+    }
+    // The bounds in drawing order, from the states above (order points into rows).
+    s.order_bounds.clear();
+    for (const Segment* row : order) {
+        s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
     }
     std::sort(now.segments.begin(), now.segments.end(),
               [](const SegmentState& a, const SegmentState& b) { return a.name < b.name; });
@@ -340,7 +385,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     }
     const long long frame_area = static_cast<long long>(width) * height;
     if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
-        s.draw_full(file, view, *space, order, target.view(), !whole);
+        s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
     } else {
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
         // in priority order, clipped to it.
@@ -356,10 +401,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
                             view.background.argb);
             }
             touching.clear();
-            for (const Segment* row : order) {
-                const DeviceBox b = to_box(s.entry(file, *space, view, *row).bounds);
-                if (!intersect(b, d).empty()) {
-                    touching.push_back(row);
+            for (std::size_t k = 0; k < order.size(); ++k) {
+                if (!intersect(s.order_bounds[k], d).empty()) {
+                    touching.push_back(order[k]);
                 }
             }
             pipeline::draw_segments(file, view.background, *space, touching, pixels, d);

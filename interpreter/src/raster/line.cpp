@@ -615,6 +615,14 @@ struct VertexPixel {
 
 VertexPixel vertex_of(Point p, const DeviceBox& clip) {
     VertexPixel v;
+    if (p.x >= clip.x0 && p.x < clip.x1 + 1.0 && p.y >= clip.y0 && p.y < clip.y1 + 1.0) {
+        // Inside a clip box of non-negative pixels floor is truncation.
+        v.x = static_cast<std::int64_t>(p.x);
+        v.y = static_cast<std::int64_t>(p.y);
+        v.exact = true;
+        v.inside = true;
+        return v;
+    }
     v.exact = within_exact_limit(p); // false for NaN and infinities
     if (v.exact) {
         v.x = floor_to_int64(p.x);
@@ -622,42 +630,6 @@ VertexPixel vertex_of(Point p, const DeviceBox& clip) {
         v.inside = inside(clip, v.x, v.y);
     }
     return v;
-}
-
-// The walk from pixel a to pixel b (both in the clip box) in one opaque colour, every step.
-void opaque_segment(std::uint32_t* top, std::ptrdiff_t stride, int height, const VertexPixel& a,
-                    const VertexPixel& b, LineAlgorithm algorithm, std::uint32_t value) {
-    const std::int64_t dx = b.x - a.x;
-    const std::int64_t dy = b.y - a.y;
-    const std::int64_t adx = dx < 0 ? -dx : dx;
-    const std::int64_t ady = dy < 0 ? -dy : dy;
-    const std::ptrdiff_t x_delta = dx < 0 ? -1 : 1;
-    const std::ptrdiff_t y_delta = dy < 0 ? stride : -stride; // memory rows run downwards
-    std::uint32_t* p = top + (height - 1 - a.y) * stride + a.x;
-    if (ady == 0) {
-        fill_pixels(dx < 0 ? p - adx : p, static_cast<int>(adx) + 1, value);
-        return;
-    }
-    const bool x_major = adx >= ady;
-    const std::int64_t steps = x_major ? adx : ady;
-    const std::int64_t rise = x_major ? ady : adx;
-    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
-    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
-    // line_walk's tie rule: Bresenham away from a when a has the smaller major coordinate,
-    // DDA when a has the smaller minor coordinate.
-    const bool major_up = (x_major ? dx : dy) > 0;
-    const bool minor_up = (x_major ? dy : dx) > 0;
-    const bool away = algorithm == LineAlgorithm::Bresenham ? major_up : minor_up;
-    const std::int64_t two_rise = 2 * rise;
-    const std::int64_t two_steps = 2 * steps;
-    std::int64_t decision = (away ? steps : steps - 1) - two_steps;
-    for (std::int64_t count = steps + 1; count > 0; --count) {
-        *p = value;
-        decision += two_rise;
-        const std::int64_t step = ~(decision >> 63); // all ones when decision >= 0
-        p += major_delta + (minor_delta & step);
-        decision -= two_steps & step;
-    }
 }
 
 void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
@@ -700,7 +672,8 @@ void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineC
             const std::int64_t ady = b.y > a.y ? b.y - a.y : a.y - b.y;
             length = std::max(adx, ady);
             if (a.inside && b.inside) {
-                opaque_segment(top, stride, height, a, b, stroke.algorithm, value);
+                opaque_walk_memory(top + (height - 1 - a.y) * stride + a.x, stride, b.x - a.x,
+                                   b.y - a.y, stroke.algorithm, value);
             } else if (std::max(a.x, b.x) >= clip.x0 && std::min(a.x, b.x) <= clip.x1 &&
                        std::max(a.y, b.y) >= clip.y0 && std::min(a.y, b.y) <= clip.y1) {
                 const LineWalk w = line_walk(a.x, a.y, b.x, b.y, stroke.algorithm);
@@ -739,6 +712,12 @@ void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineC
 }
 
 } // namespace
+
+void OpaqueLines::line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm,
+                               int& phase) {
+    phase = static_cast<int>(normalized_phase(phase));
+    stroke_line(canvas_, a, b, Stroke{Color{argb}, 0xFFFF, 1, algorithm}, phase);
+}
 
 void draw_line(Canvas& canvas, Point a, Point b, Color color, LineAlgorithm algorithm) {
     solid_thin_line(canvas, a, b, color, algorithm);

@@ -12,7 +12,9 @@
 #include <df/color.hpp>
 #include <df/geometry.hpp>
 
+#include <algorithm>
 #include <cassert>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -238,5 +240,99 @@ void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClos
 // them to this one.
 void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
                                PolylineClosure closure, const Stroke& stroke, int& phase);
+
+// ---------------------------------------------------------------------------------------------
+// The fast path of solid 1-pixel opaque lines.
+
+// The walk of stroke_line from the pixel at p (memory; rows `stride` pixels apart, downwards)
+// over (dx, dy) device pixels (y up) in one opaque colour, every step, with line_walk's tie
+// rule. Every pixel of the walk must lie in the buffer, and max(|dx|, |dy|) < 2^20.
+//
+// The minor offset of step k, floor((2·k·rise + bias) / (2·steps)), is kept as a 64-bit binary
+// fraction: acc = (k·F + A) mod 2^64 with F and A the fraction's step and start rounded up, and
+// the carry out of acc + F is the minor step. The rounding error after k steps is below
+// (k·rise + 1) / 2^64 < 1 / (2·steps), less than the distance of any true value
+// (a multiple of 1 / (2·steps)) from the next integer, so every floor is exact. The carry
+// keeps the loop-carried chain at one addition a pixel, where the decision variable's
+// compare-and-correct needs four.
+inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx,
+                               std::int64_t dy, LineAlgorithm algorithm, std::uint32_t value) {
+    const std::int64_t adx = dx < 0 ? -dx : dx;
+    const std::int64_t ady = dy < 0 ? -dy : dy;
+    const std::ptrdiff_t x_delta = dx < 0 ? -1 : 1;
+    const std::ptrdiff_t y_delta = dy < 0 ? stride : -stride;
+    if (ady == 0) {
+        fill_pixels(dx < 0 ? p - adx : p, static_cast<int>(adx) + 1, value);
+        return;
+    }
+    const bool x_major = adx >= ady;
+    const std::int64_t steps = x_major ? adx : ady;
+    const std::int64_t rise = x_major ? ady : adx;
+    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
+    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
+    assert(steps < (std::int64_t{1} << 20));
+    if (rise == steps) {
+        for (std::int64_t count = steps + 1; count > 0; --count, p += major_delta + minor_delta) {
+            *p = value;
+        }
+        return;
+    }
+    // Bresenham breaks a tie away from the start when it has the smaller major coordinate
+    // (bias = steps), DDA when it has the smaller minor coordinate; else bias = steps - 1.
+    const bool major_up = (x_major ? dx : dy) > 0;
+    const bool minor_up = (x_major ? dy : dx) > 0;
+    const bool away = algorithm == LineAlgorithm::Bresenham ? major_up : minor_up;
+    const auto unsigned_steps = static_cast<std::uint64_t>(steps);
+    const std::uint64_t unit = ~std::uint64_t{0} / unsigned_steps + 1; // ceil(2^64 / steps)
+    const std::uint64_t step = static_cast<std::uint64_t>(rise) * unit;
+    // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
+    const std::uint64_t half = std::uint64_t{1} << 63;
+    std::uint64_t acc = away ? half : half - half / unsigned_steps;
+    for (std::int64_t count = steps + 1; count > 0; --count) {
+        *p = value;
+        const std::uint64_t next = acc + step;
+        const std::ptrdiff_t carry = next < acc;
+        acc = next;
+        p += major_delta + (minor_delta & -carry);
+    }
+}
+
+// Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
+// whose end points both name pixels in the clip box is walked straight on the memory, with no
+// clipping set-up; any other goes to stroke_line. The pixels and the phase are stroke_line's
+// (the phase left in 0 … 15).
+class OpaqueLines {
+public:
+    explicit OpaqueLines(Canvas& canvas)
+        : canvas_(canvas), clip_(canvas.clip()), x_end_(clip_.x1 + 1.0), y_end_(clip_.y1 + 1.0),
+          stride_(canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0),
+          bottom_(canvas.height() >= 1 ? canvas.row(0) : nullptr) {}
+
+    void line(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm, int& phase) {
+        // False for NaN; inside a clip box of non-negative pixels, floor is truncation.
+        if (a.x >= clip_.x0 && a.x < x_end_ && a.y >= clip_.y0 && a.y < y_end_ && b.x >= clip_.x0 &&
+            b.x < x_end_ && b.y >= clip_.y0 && b.y < y_end_) {
+            const auto x0 = static_cast<std::int64_t>(a.x);
+            const auto y0 = static_cast<std::int64_t>(a.y);
+            const std::int64_t dx = static_cast<std::int64_t>(b.x) - x0;
+            const std::int64_t dy = static_cast<std::int64_t>(b.y) - y0;
+            opaque_walk_memory(bottom_ - y0 * stride_ + x0, stride_, dx, dy, algorithm, argb);
+            const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+            phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
+            return;
+        }
+        line_outside(a, b, argb, algorithm, phase);
+    }
+
+private:
+    void line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm, int& phase);
+
+    Canvas& canvas_;
+    DeviceBox clip_;
+    double x_end_;
+    double y_end_;
+    std::ptrdiff_t stride_;
+    std::uint32_t* bottom_; // device row 0
+};
 
 } // namespace df::raster
