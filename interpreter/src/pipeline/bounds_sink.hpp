@@ -8,6 +8,9 @@
 
 #include <df/interpreter.hpp>
 
+#include <limits>
+#include <span>
+
 namespace df::pipeline {
 
 class BoundsSink {
@@ -18,16 +21,10 @@ public:
 
     void polyline(std::span<const Point> points, raster::PolylineClosure,
                   const raster::Stroke& stroke, int&) {
-        const int pad = stroke.width / 2 + 1;
-        for (const Point& p : points) {
-            add(p, pad);
-        }
+        add_points(points, stroke.width / 2 + 1);
     }
     void area(std::span<const Point> points, const AreaStyle& style) {
-        const int pad = style.outline ? style.outline->width / 2 + 1 : 1;
-        for (const Point& p : points) {
-            add(p, pad);
-        }
+        add_points(points, style.outline ? style.outline->width / 2 + 1 : 1);
     }
     void box(Point a, Point b, const raster::Paint&) {
         add(a, 1);
@@ -73,6 +70,33 @@ private:
                 static_cast<long long>(pixel_of(p.x)) + pad,
                 static_cast<long long>(pixel_of(p.y)) + pad);
     }
+    // add(p, pad) for every point, by the extremes: pixel_of is monotone, and takes NaN to its
+    // least value.
+    void add_points(std::span<const Point> points, int pad) {
+        if (points.empty()) {
+            return;
+        }
+        constexpr double infinity = std::numeric_limits<double>::infinity();
+        double x0 = infinity, y0 = infinity, x1 = -infinity, y1 = -infinity;
+        bool nan = false;
+        for (const Point& p : points) {
+            x0 = p.x < x0 ? p.x : x0;
+            x1 = p.x > x1 ? p.x : x1;
+            y0 = p.y < y0 ? p.y : y0;
+            y1 = p.y > y1 ? p.y : y1;
+            nan = nan || p.x != p.x || p.y != p.y;
+        }
+        if (nan) {
+            // The NaN coordinates' pixel_of is the least value; recompute exactly, per axis.
+            for (const Point& p : points) {
+                add(p, pad);
+            }
+            return;
+        }
+        add_box(
+            static_cast<long long>(pixel_of(x0)) - pad, static_cast<long long>(pixel_of(y0)) - pad,
+            static_cast<long long>(pixel_of(x1)) + pad, static_cast<long long>(pixel_of(y1)) + pad);
+    }
     void add_box(long long x0, long long y0, long long x1, long long y1) {
         x0_ = std::min(x0_, x0);
         y0_ = std::min(y0_, y0);
@@ -91,7 +115,8 @@ private:
 inline DeviceBounds bounds_of(const SegmentView& segment, const Transform2D& to_device,
                               const DeviceSpace& space, Color background) {
     BoundsSink sink(space.clip_pixels);
-    SegmentWalker walker(segment, to_device, background, space.clip_rect, sink);
+    thread_local WalkBuffers buffers; // so that bounding many segments allocates once
+    SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
     walker.walk();
     return sink.bounds();
 }

@@ -349,8 +349,13 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     for (const Segment* row : order) {
         s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
     }
-    std::sort(now.segments.begin(), now.segments.end(),
-              [](const SegmentState& a, const SegmentState& b) { return a.name < b.name; });
+    // Usually sorted already (segments created in name order); checking is cheaper than sorting.
+    const auto by_name = [](const SegmentState& a, const SegmentState& b) {
+        return a.name < b.name;
+    };
+    if (!std::is_sorted(now.segments.begin(), now.segments.end(), by_name)) {
+        std::sort(now.segments.begin(), now.segments.end(), by_name);
+    }
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
     std::vector<DeviceBox> damage;

@@ -613,24 +613,38 @@ struct VertexPixel {
     bool inside = false; // and in the clip box
 };
 
-VertexPixel vertex_of(Point p, const DeviceBox& clip) {
-    VertexPixel v;
-    if (p.x >= clip.x0 && p.x < clip.x1 + 1.0 && p.y >= clip.y0 && p.y < clip.y1 + 1.0) {
-        // Inside a clip box of non-negative pixels floor is truncation.
-        v.x = static_cast<std::int64_t>(p.x);
-        v.y = static_cast<std::int64_t>(p.y);
-        v.exact = true;
-        v.inside = true;
+// The pixels that points name, classified against a clip box.
+class VertexClassifier {
+public:
+    explicit VertexClassifier(const DeviceBox& clip)
+        : clip_(clip), x0_(clip.x0), y0_(clip.y0), x_end_(clip.x1 + 1.0), y_end_(clip.y1 + 1.0) {}
+
+    VertexPixel operator()(Point p) const {
+        VertexPixel v;
+        if (p.x >= x0_ && p.x < x_end_ && p.y >= y0_ && p.y < y_end_) {
+            // Inside a clip box of non-negative pixels floor is truncation.
+            v.x = static_cast<std::int64_t>(p.x);
+            v.y = static_cast<std::int64_t>(p.y);
+            v.exact = true;
+            v.inside = true;
+            return v;
+        }
+        v.exact = within_exact_limit(p); // false for NaN and infinities
+        if (v.exact) {
+            v.x = floor_to_int64(p.x);
+            v.y = floor_to_int64(p.y);
+            v.inside = inside(clip_, v.x, v.y);
+        }
         return v;
     }
-    v.exact = within_exact_limit(p); // false for NaN and infinities
-    if (v.exact) {
-        v.x = floor_to_int64(p.x);
-        v.y = floor_to_int64(p.y);
-        v.inside = inside(clip, v.x, v.y);
-    }
-    return v;
-}
+
+private:
+    DeviceBox clip_;
+    double x0_;
+    double y0_;
+    double x_end_;
+    double y_end_;
+};
 
 void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                         const Stroke& stroke, std::int64_t& index) {
@@ -655,10 +669,11 @@ void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineC
     const std::size_t segments = closed ? count : count - 1;
     bool first_finite = false;
     bool previous_finite = false;
-    const VertexPixel first = vertex_of(points[0], clip);
+    const VertexClassifier vertex_of(clip);
+    const VertexPixel first = vertex_of(points[0]);
     VertexPixel a = first;
     for (std::size_t i = 0; i < segments; ++i) {
-        const VertexPixel b = i + 1 < count ? vertex_of(points[i + 1], clip) : first;
+        const VertexPixel b = i + 1 < count ? vertex_of(points[i + 1]) : first;
         const bool last_segment = i + 1 == segments;
         std::int64_t length = 0;
         std::int64_t skip_first = previous_finite ? 1 : 0;
