@@ -18,6 +18,7 @@
 #include <df/interpreter.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace df {
 
@@ -47,6 +48,12 @@ public:
     }
 
     void area(std::span<const Point> points, const AreaStyle& style) {
+        // An area whose box (with its outline) misses the canvas's clip box, as most do in a
+        // band of the frame, draws nothing there.
+        const double pad = style.outline ? style.outline->width + 2.0 : 2.0;
+        if (misses_clip(points, pad)) {
+            return;
+        }
         if (style.paint) {
             clip::clip_polygon(points, clip_rect_, clipped_, scratch_);
             if (clipped_.size() >= 3) {
@@ -159,6 +166,27 @@ public:
     }
 
 private:
+    // Whether the box of the points, widened by pad, lies wholly beyond one side of the clip
+    // box (false for a point that is not finite: the rasterizers decide those).
+    bool misses_clip(std::span<const Point> points, double pad) const {
+        const raster::DeviceBox& clip = canvas_.clip();
+        double x0 = points.empty() ? 0.0 : points[0].x;
+        double x1 = x0;
+        double y0 = points.empty() ? 0.0 : points[0].y;
+        double y1 = y0;
+        for (const Point& p : points) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+                return false;
+            }
+            x0 = std::min(x0, p.x);
+            x1 = std::max(x1, p.x);
+            y0 = std::min(y0, p.y);
+            y1 = std::max(y1, p.y);
+        }
+        return x1 + pad < clip.x0 || x0 - pad > clip.x1 + 1.0 || y1 + pad < clip.y0 ||
+               y0 - pad > clip.y1 + 1.0;
+    }
+
     raster::Canvas& canvas_;
     raster::OpaqueLines lines_;
     clip::ClipRect clip_rect_;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -321,10 +322,29 @@ public:
             phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
             return;
         }
+        // Wholly beyond one side of the clip box (as in a band of the frame): nothing to draw,
+        // only the phase to run on.
+        const bool beyond = (a.y < clip_.y0 && b.y < clip_.y0) ||
+                            (a.y >= y_end_ && b.y >= y_end_) ||
+                            (a.x < clip_.x0 && b.x < clip_.x0) || (a.x >= x_end_ && b.x >= x_end_);
+        if (beyond && std::fabs(a.x) < exact_coordinate_limit &&
+            std::fabs(a.y) < exact_coordinate_limit && std::fabs(b.x) < exact_coordinate_limit &&
+            std::fabs(b.y) < exact_coordinate_limit) {
+            const std::int64_t dx = floor_to_int(b.x) - floor_to_int(a.x);
+            const std::int64_t dy = floor_to_int(b.y) - floor_to_int(a.y);
+            const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+            phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
+            return;
+        }
         line_outside(a, b, argb, algorithm, phase);
     }
 
 private:
+    // floor(v) for |v| < 2^40.
+    static std::int64_t floor_to_int(double v) {
+        const auto truncated = static_cast<std::int64_t>(v);
+        return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+    }
     void line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm, int& phase);
 
     Canvas& canvas_;
