@@ -145,6 +145,42 @@ TEST_CASE("stroke_polyline's fast paths draw the reference path's pixels and lea
     }
 }
 
+TEST_CASE("stroke_shape draws the reference path's pixels from phase 0") {
+    const std::uint64_t seed = 20240602;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const auto count = static_cast<std::size_t>(random.range(1, 40));
+        std::vector<Point> points(count);
+        for (Point& p : points) {
+            p = random_point(random);
+        }
+        if (count > 2 && random.range(0, 3) == 0) {
+            points.back() = points.front();
+        }
+        const auto closure = random.range(0, 1) ? PolylineClosure::Closed : PolylineClosure::Open;
+        Stroke stroke;
+        stroke.color = random_color(random);
+        stroke.mask = random.range(0, 7) == 0 ? std::uint16_t{0xF0F0} : std::uint16_t{0xFFFF};
+        stroke.width = random.range(0, 7) == 0 ? 2 : 1;
+        stroke.algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        const DeviceBox clip = random_clip(random);
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::stroke_shape(fast_canvas, points, closure, stroke);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        int phase = 0;
+        df::raster::stroke_polyline_reference(reference_canvas, points, closure, stroke, phase);
+
+        CAPTURE(seed, i, count, closure == PolylineClosure::Closed, stroke.color.argb, stroke.mask,
+                stroke.width, clip.x0, clip.y0, clip.x1, clip.y1);
+        REQUIRE(fast == reference);
+    }
+}
+
 namespace {
 
 // Whether opaque_walk_memory from pixel (x0, y0) of a width x height buffer (device y up) over

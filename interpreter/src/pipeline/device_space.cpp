@@ -55,9 +55,13 @@ std::vector<const Segment*> drawing_order(const DisplayFile& file) {
             order.push_back(&row);
         }
     }
-    std::stable_sort(order.begin(), order.end(), [](const Segment* a, const Segment* b) {
+    const auto by_priority = [](const Segment* a, const Segment* b) {
         return a->attributes.priority < b->attributes.priority;
-    });
+    };
+    // Sorted already when priorities are equal or rising: the stable sort would keep it so.
+    if (!std::is_sorted(order.begin(), order.end(), by_priority)) {
+        std::stable_sort(order.begin(), order.end(), by_priority);
+    }
     return order;
 }
 

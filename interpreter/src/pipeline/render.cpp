@@ -47,6 +47,16 @@ public:
         raster::stroke_polyline(canvas_, points, closure, stroke, phase);
     }
 
+    void shape(std::span<const Point> points, raster::PolylineClosure closure,
+               const raster::Stroke& stroke) {
+        if (line_path_ == LinePath::Reference) {
+            int phase = 0;
+            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
+            return;
+        }
+        raster::stroke_shape(canvas_, points, closure, stroke);
+    }
+
     void area(std::span<const Point> points, const AreaStyle& style) {
         // An area whose box (with its outline) misses the canvas's clip box, as most do in a
         // band of the frame, draws nothing there.

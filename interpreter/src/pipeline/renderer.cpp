@@ -252,6 +252,9 @@ struct Renderer::Impl {
     static constexpr unsigned bands_per_thread = 4;
     std::vector<std::vector<const Segment*>> band_orders;
     std::vector<DeviceBox> order_bounds;
+    // The rectangles the last frame redrew, when it was drawn by patching the back buffer.
+    std::vector<DeviceBox> last_patch;
+    bool last_was_patch = false;
 
     // The cached bounds of the segments in order (filling the cache where it is stale), and
     // whether any holds a raster operation.
@@ -317,8 +320,27 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.frame.resize(width, height);
         s.shown[0] = {};
         s.shown[1] = {};
+        s.last_patch.clear();
+        s.last_was_patch = false;
     }
     Framebuffer& target = s.frame.back();
+    if (s.last_was_patch && s.shown[1 - s.back].valid) {
+        // The back buffer holds the frame before last; the front, the last frame, which was
+        // drawn by patching rectangles. The two differ only inside those rectangles (they hold
+        // every change between them), so copying them over brings the back buffer up to the
+        // last frame, and this frame need redraw only what changed since: half the damage of
+        // patching the older picture, for the price of a copy.
+        const Framebuffer& front = s.frame.front();
+        for (const DeviceBox& d : s.last_patch) {
+            for (int y = d.y0; y <= d.y1; ++y) {
+                const std::ptrdiff_t offset = (height - 1 - y) * front.stride() + d.x0;
+                std::copy_n(front.data() + offset, d.x1 - d.x0 + 1, target.data() + offset);
+            }
+        }
+        s.shown[s.back] = s.shown[1 - s.back];
+    }
+    s.last_patch.clear();
+    s.last_was_patch = false;
     Snapshot& old = s.shown[s.back];
     Snapshot now;
     now.valid = true;
@@ -349,12 +371,15 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     for (const Segment* row : order) {
         s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
     }
-    // Usually sorted already (segments created in name order); checking is cheaper than sorting.
+    // Usually sorted but for a short tail (segments created in name order, the unnamed segment
+    // 0 last): sort the tail and merge it in, linear time then.
     const auto by_name = [](const SegmentState& a, const SegmentState& b) {
         return a.name < b.name;
     };
-    if (!std::is_sorted(now.segments.begin(), now.segments.end(), by_name)) {
-        std::sort(now.segments.begin(), now.segments.end(), by_name);
+    const auto tail = std::is_sorted_until(now.segments.begin(), now.segments.end(), by_name);
+    if (tail != now.segments.end()) {
+        std::sort(tail, now.segments.end(), by_name);
+        std::inplace_merge(now.segments.begin(), tail, now.segments.end(), by_name);
     }
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
@@ -396,6 +421,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         // in priority order, clipped to it.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
+        s.last_was_patch = true;
         std::vector<const Segment*> touching;
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
@@ -412,6 +438,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
                 }
             }
             pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
+            s.last_patch.push_back(d);
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
             s.stats.segments_drawn += touching.size();

@@ -62,6 +62,8 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 // Sink concept (duck-typed):
 //   polyline(std::span<const Point> device, raster::PolylineClosure, const raster::Stroke&,
 //            int& phase)   // the pattern phase runs on and is updated
+//   shape(std::span<const Point> device, raster::PolylineClosure, const raster::Stroke&)
+//            // optional: polyline from phase 0 with the final phase unused
 //   area(std::span<const Point> device, const AreaStyle&)          // polygon: fill + outline
 //   box(Point a, Point b, const raster::Paint&)                     // axis-aligned filled box
 //   conic(const DeviceConic&, ConicPart, const AreaStyle&, const raster::Stroke&, Filled)
@@ -149,17 +151,14 @@ public:
     }
     void operator()(const op::Dot& o) { sink_.dot(device(o.at), state_.color); }
     void operator()(const op::Polyline& o) {
-        const auto& pts = device_points(view_[o.points]);
-        int phase = 0;
-        sink_.polyline(pts, raster::PolylineClosure::Open, stroke(), phase);
+        shape(device_points(view_[o.points]), raster::PolylineClosure::Open, stroke());
     }
     void operator()(const op::Polygon& o) { sink_.area(device_points(view_[o.points]), area()); }
     void operator()(const op::Rect& o) {
         const auto v = view_[o.corners];
         const Point corners[4] = {device({v[0], v[1]}), device({v[2], v[1]}), device({v[2], v[3]}),
                                   device({v[0], v[3]})};
-        int phase = 0;
-        sink_.polyline(corners, raster::PolylineClosure::Closed, stroke(), phase);
+        shape(corners, raster::PolylineClosure::Closed, stroke());
     }
     void operator()(const op::Bar& o) {
         // BGI's bar: the interior only, in the fill style.
@@ -315,9 +314,18 @@ private:
         return style;
     }
 
-    void stroke_curve() {
-        int phase = 0;
-        sink_.polyline(curve_, raster::PolylineClosure::Open, stroke(), phase);
+    void stroke_curve() { shape(curve_, raster::PolylineClosure::Open, stroke()); }
+
+    // A polyline whose pattern starts at phase 0 and whose final phase nobody needs: a sink
+    // may take a shorter path for it (RasterSink: no pattern bookkeeping for solid strokes).
+    void shape(std::span<const Point> points, raster::PolylineClosure closure,
+               const raster::Stroke& line) {
+        if constexpr (requires { sink_.shape(points, closure, line); }) {
+            sink_.shape(points, closure, line);
+        } else {
+            int phase = 0;
+            sink_.polyline(points, closure, line, phase);
+        }
     }
 
     // BGI's angle convention: an end before the start goes round through 0.
@@ -406,11 +414,10 @@ private:
             sink_.area(points_, style);
             return;
         }
-        int phase = 0;
-        sink_.polyline(points_,
-                       part == ConicPart::Whole ? raster::PolylineClosure::Closed
-                                                : raster::PolylineClosure::Open,
-                       line, phase);
+        shape(points_,
+              part == ConicPart::Whole ? raster::PolylineClosure::Closed
+                                       : raster::PolylineClosure::Open,
+              line);
     }
 
     WalkBuffers own_buffers_; // used unless the caller lends its own

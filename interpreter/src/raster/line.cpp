@@ -726,6 +726,64 @@ void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineC
     }
 }
 
+// stroke_shape's opaque solid 1-pixel polyline: each segment drawn whole (a shared vertex
+// drawn twice in one opaque colour changes nothing, so the pixels are stroke_segments'), with
+// no pattern index. A vertex's code: 0 inside the clip box, else the sides it lies beyond (1
+// left, 2 right, 4 below, 8 above) when it is within the exact range, else 16 (far or not
+// finite). A segment whose ends share a side is invisible; one with both ends inside is walked
+// straight on the memory; any other is clipped to its visible steps.
+void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
+                              PolylineClosure closure, const Stroke& stroke) {
+    const DeviceBox& clip = canvas.clip();
+    if (clip.empty()) {
+        return;
+    }
+    const double x0 = clip.x0;
+    const double y0 = clip.y0;
+    const double x_end = clip.x1 + 1.0;
+    const double y_end = clip.y1 + 1.0;
+    const auto code_of = [&](Point p) -> unsigned {
+        if (p.x >= x0 && p.x < x_end && p.y >= y0 && p.y < y_end) {
+            return 0;
+        }
+        if (!within_exact_limit(p)) {
+            return 16;
+        }
+        return (p.x < x0 ? 1u : 0u) | (p.x >= x_end ? 2u : 0u) | (p.y < y0 ? 4u : 0u) |
+               (p.y >= y_end ? 8u : 0u);
+    };
+    const std::uint32_t value = stroke.color.argb;
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const bottom = canvas.row(0);
+    const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
+    const std::size_t count = points.size();
+    const std::size_t segments = closure == PolylineClosure::Closed ? count : count - 1;
+    Point a = points[0];
+    unsigned code_a = code_of(a);
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Point b = points[i + 1 < count ? i + 1 : 0];
+        const unsigned code_b = code_of(b);
+        if ((code_a | code_b) == 0) {
+            // Inside a clip box of non-negative pixels floor is truncation.
+            const auto ax = static_cast<std::int64_t>(a.x);
+            const auto ay = static_cast<std::int64_t>(a.y);
+            opaque_walk_memory(bottom - ay * stride + ax, stride,
+                               static_cast<std::int64_t>(b.x) - ax,
+                               static_cast<std::int64_t>(b.y) - ay, stroke.algorithm, value);
+        } else if ((code_a & code_b & 15u) == 0) {
+            const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
+            if (plan.kind == SegmentKind::Walk) {
+                const StepRange range = steps_inside(plan.walk, box);
+                if (!range.empty()) {
+                    draw_thin(canvas, plan.walk, range, stroke.color, 0xFFFF);
+                }
+            }
+        }
+        a = b;
+        code_a = code_b;
+    }
+}
+
 } // namespace
 
 void OpaqueLines::line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm,
@@ -782,6 +840,16 @@ void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClos
         return;
     }
     stroke_polyline_reference(canvas, points, closure, stroke, phase);
+}
+
+void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                  const Stroke& stroke) {
+    if (points.size() >= 2 && stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+        stroke_thin_opaque_shape(canvas, points, closure, stroke);
+        return;
+    }
+    int phase = 0;
+    stroke_polyline(canvas, points, closure, stroke, phase);
 }
 
 void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,

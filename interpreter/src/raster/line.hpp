@@ -234,6 +234,13 @@ void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& ph
 void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                      const Stroke& stroke, int& phase);
 
+// stroke_polyline from phase 0, the final phase not wanted (a polyline, rectangle or curve
+// instruction): the same pixels. An opaque solid 1-pixel stroke then needs no per-segment
+// pattern bookkeeping, so a segment beyond one side of the clip box costs a test of the codes
+// of its end points.
+void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                  const Stroke& stroke);
+
 // stroke_polyline by its general path alone: every segment planned as a clipped step range and
 // written through the pattern and width machinery. The same pixels and phase; stroke_polyline
 // takes shorter paths for solid 1-pixel strokes (one line; opaque polylines, whose segments
