@@ -2,6 +2,7 @@
 // pattern phase) of the plain reference path on random inputs from fixed seeds.
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "raster/conic.hpp"
 #include "raster/line.hpp"
 
 #include <df/display_file.hpp>
@@ -362,6 +363,31 @@ TEST_CASE("The pipeline draws the same pixels with the line fast paths as with t
         df::pipeline::draw_segments(file, view.background, *space, order, reference.view(), pixels,
                                     df::pipeline::LinePath::Reference);
         CAPTURE(seed, i, pixels.x0, pixels.y0, pixels.x1, pixels.y1);
+        REQUIRE(fast == reference);
+    }
+}
+
+TEST_CASE("Circle outlines draw the plain octant walk's pixels, inside or across the clip box") {
+    const std::uint64_t seed = 52;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const int cx = random.range(-30, canvas_width + 30);
+        const int cy = random.range(-30, canvas_height + 30);
+        const int radius = random.range(-1, 40);
+        const Color color = random_color(random);
+        const DeviceBox clip = random_clip(random);
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::stroke_circle(fast_canvas, cx, cy, radius, color);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        df::raster::for_each_circle_pixel(
+            cx, cy, radius, [&](int x, int y) { reference_canvas.plot(x, y, color); });
+
+        CAPTURE(seed, i, cx, cy, radius, color.argb, clip.x0, clip.y0, clip.x1, clip.y1);
         REQUIRE(fast == reference);
     }
 }

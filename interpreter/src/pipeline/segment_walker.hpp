@@ -328,6 +328,17 @@ private:
         }
     }
 
+    // hypot, without the library call when the map has no rotation (hypot(x, ±0) is |x|).
+    static double length(double x, double y) {
+        if (y == 0.0) {
+            return std::fabs(x);
+        }
+        if (x == 0.0) {
+            return std::fabs(y);
+        }
+        return std::hypot(x, y);
+    }
+
     // BGI's angle convention: an end before the start goes round through 0.
     static double sweep_of(double start, double end) {
         if (!(end - start < 360.0)) {
@@ -351,8 +362,8 @@ private:
         // The composed linear map on the conic's axes: columns (a rx, d rx) and (b ry, e ry).
         const Transform2D& m = to_device_;
         const double ax = m.a() * rx, ay = m.d() * rx, bx = m.b() * ry, by = m.e() * ry;
-        const double big_rx = std::hypot(ax, bx);
-        const double big_ry = std::hypot(ay, by);
+        const double big_rx = length(ax, bx);
+        const double big_ry = length(ay, by);
         const Point c = device(center);
         // The device conic's extent is c ± (big_rx, big_ry) whatever its rotation.
         if (!box_visible(c.x - big_rx, c.y - big_ry, c.x + big_rx, c.y + big_ry)) {

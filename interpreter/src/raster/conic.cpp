@@ -1167,6 +1167,19 @@ void stroke_circle(Canvas& canvas, int cx, int cy, int radius, Color color, int 
             for_each_circle_pixel(cx, cy, static_cast<int>(r),
                                   [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
         }
+    } else if (color.opaque()) {
+        // Crossing the clip box's edge: each pixel checked, but written straight to memory
+        // (by value: captured references would be reloaded after every store).
+        const DeviceBox box = clip;
+        std::uint32_t* const bottom = canvas.row(0);
+        const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        const std::uint32_t value = color.argb;
+        for_each_circle_pixel(cx, cy, static_cast<int>(r),
+                              [box, bottom, stride, value](int x, int y) {
+                                  if (box.contains(x, y)) {
+                                      bottom[x - static_cast<std::ptrdiff_t>(y) * stride] = value;
+                                  }
+                              });
     } else {
         for_each_circle_pixel(cx, cy, static_cast<int>(r),
                               [&](int x, int y) { canvas.plot(x, y, color); });
