@@ -4,6 +4,7 @@
 #include "pipeline/draw.hpp"
 #include "raster/conic.hpp"
 #include "raster/line.hpp"
+#include "raster/scanline_fill.hpp"
 
 #include <df/display_file.hpp>
 #include <df/framebuffer.hpp>
@@ -388,6 +389,35 @@ TEST_CASE("Circle outlines draw the plain octant walk's pixels, inside or across
             cx, cy, radius, [&](int x, int y) { reference_canvas.plot(x, y, color); });
 
         CAPTURE(seed, i, cx, cy, radius, color.argb, clip.x0, clip.y0, clip.x1, clip.y1);
+        REQUIRE(fast == reference);
+    }
+}
+
+TEST_CASE("Opaque bars draw the pixels of the polygon fill of their corners") {
+    const std::uint64_t seed = 100;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const Point a = random_finite_point(random);
+        const Point b = random.range(0, 3) == 0
+                            ? random_finite_point(random)
+                            : Point{a.x + random.uniform(-30, 30), a.y + random.uniform(-30, 30)};
+        const auto paint = random.range(0, 7) == 0
+                               ? df::raster::Paint::with_pattern(random_color(random),
+                                                                 df::colors::black, random.next())
+                               : df::raster::Paint::solid(random_color(random));
+        const DeviceBox clip = random_clip(random);
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::fill_rect(fast_canvas, a, b, paint);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        const Point corners[4] = {a, {b.x, a.y}, b, {a.x, b.y}};
+        df::raster::fill_polygon(reference_canvas, corners, df::raster::FillRule::EvenOdd, paint);
+
+        CAPTURE(seed, i, a.x, a.y, b.x, b.y, clip.x0, clip.y0, clip.x1, clip.y1);
         REQUIRE(fast == reference);
     }
 }

@@ -259,6 +259,16 @@ void fill_rect(Canvas& canvas, Point a, Point b, const Paint& paint) {
     if (x_first >= x_end) {
         return;
     }
+    if (!paint.patterned && paint.color.opaque() && y_first < y_end) {
+        // Rows already clipped: one span store loop a row, walking the memory upwards.
+        const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        std::uint32_t* p = canvas.row(y_first) + x_first;
+        const int n = x_end - x_first;
+        for (int y = y_first; y < y_end; ++y, p -= stride) {
+            fill_pixels(p, n, paint.color.argb);
+        }
+        return;
+    }
     for (int y = y_first; y < y_end; ++y) {
         canvas.span(y, x_first, x_end - 1, paint);
     }
