@@ -399,7 +399,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
                 add_damage(damage, b->bounds);
                 ++j;
             } else {
-                if (a->revision != b->revision) {
+                // Both exist here (the loop runs while one does); the test says so to the
+                // compiler, whose null-dereference analysis cannot see it.
+                if (a && b && a->revision != b->revision) {
                     add_damage(damage, a->bounds);
                     add_damage(damage, b->bounds);
                 }
