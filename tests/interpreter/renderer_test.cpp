@@ -117,9 +117,15 @@ TEST_CASE("Incremental redraw after random edits equals a full redraw, frame aft
         }
         df::View view = view_of(200, 150);
         for (int frame = 0; frame < 40; ++frame) {
-            // A few edits: transforms, visibility, priority, highlight, contents, delete,
-            // create, rename, segment 0.
-            const int edits = 1 + static_cast<int>(rng() % 3);
+            // Now and then another view of the same size for one frame or more (the buffers
+            // then hold pictures of different views).
+            if (rng() % 8 == 0) {
+                view.background = view.background == df::colors::black ? df::colors::blue
+                                                                        : df::colors::black;
+            }
+            // A few edits (or none): transforms, visibility, priority, highlight, contents,
+            // delete, create, rename, segment 0.
+            const int edits = static_cast<int>(rng() % 4);
             for (int e = 0; e < edits; ++e) {
                 const df::SegmentName n = 1 + static_cast<df::SegmentName>(rng() % segments);
                 const bool exists = file.contains(n);

@@ -158,9 +158,37 @@ struct SegmentState {
 
 struct Snapshot {
     bool valid = false;
+    bool whole = false; // a segment holds a raster operation (the picture depends on all of it)
     View view;
     std::vector<SegmentState> segments; // sorted by name
 };
+
+// Adds to damage the old and new bounds of every segment that changed, appeared or went away
+// between two snapshots.
+void add_changes(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage) {
+    std::size_t i = 0;
+    std::size_t j = 0;
+    while (i < from.segments.size() || j < to.segments.size()) {
+        const SegmentState* a = i < from.segments.size() ? &from.segments[i] : nullptr;
+        const SegmentState* b = j < to.segments.size() ? &to.segments[j] : nullptr;
+        if (a && (!b || a->name < b->name)) {
+            add_damage(damage, a->bounds);
+            ++i;
+        } else if (b && (!a || b->name < a->name)) {
+            add_damage(damage, b->bounds);
+            ++j;
+        } else {
+            // Both exist here (the loop runs while one does); the test says so to the
+            // compiler, whose null-dereference analysis cannot see it.
+            if (a && b && a->revision != b->revision) {
+                add_damage(damage, a->bounds);
+                add_damage(damage, b->bounds);
+            }
+            ++i;
+            ++j;
+        }
+    }
+}
 
 } // namespace
 
@@ -252,9 +280,48 @@ struct Renderer::Impl {
     static constexpr unsigned bands_per_thread = 4;
     std::vector<std::vector<const Segment*>> band_orders;
     std::vector<DeviceBox> order_bounds;
-    // The rectangles the last frame redrew, when it was drawn by patching the back buffer.
-    std::vector<DeviceBox> last_patch;
-    bool last_was_patch = false;
+    // Brings the back buffer (the frame before last) up to the front (the last frame) when
+    // that is cheap: where both pictures are of one view and no raster operation, they differ
+    // only inside the old and new bounds of the segments that changed between them, which are
+    // copied over. The next frame then redraws only what changed since the last one, instead
+    // of what changed in the last two: half the damage of a double-buffered animation, for
+    // the price of a copy.
+    void catch_up_back_buffer() {
+        Snapshot& behind = shown[back];
+        const Snapshot& ahead = shown[1 - back];
+        if (options.incremental != Incremental::On || !behind.valid || !ahead.valid ||
+            behind.whole || ahead.whole || !(behind.view == ahead.view)) {
+            return;
+        }
+        const auto space = pipeline::device_space(ahead.view);
+        if (!space) {
+            return;
+        }
+        std::vector<DeviceBox> changed;
+        add_changes(behind, ahead, changed);
+        long long changed_area = 0;
+        for (DeviceBox& d : changed) {
+            d = intersect(d, space->clip_pixels);
+            changed_area += area(d);
+        }
+        const int width = frame.width();
+        const int height = frame.height();
+        if (changed_area * 2 > static_cast<long long>(width) * height) {
+            return; // as dear as a redraw
+        }
+        const Framebuffer& from = frame.front();
+        Framebuffer& to = frame.back();
+        for (const DeviceBox& d : changed) {
+            if (d.empty()) {
+                continue;
+            }
+            for (int y = d.y0; y <= d.y1; ++y) {
+                const std::ptrdiff_t offset = (height - 1 - y) * from.stride() + d.x0;
+                std::copy_n(from.data() + offset, d.x1 - d.x0 + 1, to.data() + offset);
+            }
+        }
+        behind = ahead;
+    }
 
     // The cached bounds of the segments in order (filling the cache where it is stale), and
     // whether any holds a raster operation.
@@ -320,27 +387,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.frame.resize(width, height);
         s.shown[0] = {};
         s.shown[1] = {};
-        s.last_patch.clear();
-        s.last_was_patch = false;
     }
     Framebuffer& target = s.frame.back();
-    if (s.last_was_patch && s.shown[1 - s.back].valid) {
-        // The back buffer holds the frame before last; the front, the last frame, which was
-        // drawn by patching rectangles. The two differ only inside those rectangles (they hold
-        // every change between them), so copying them over brings the back buffer up to the
-        // last frame, and this frame need redraw only what changed since: half the damage of
-        // patching the older picture, for the price of a copy.
-        const Framebuffer& front = s.frame.front();
-        for (const DeviceBox& d : s.last_patch) {
-            for (int y = d.y0; y <= d.y1; ++y) {
-                const std::ptrdiff_t offset = (height - 1 - y) * front.stride() + d.x0;
-                std::copy_n(front.data() + offset, d.x1 - d.x0 + 1, target.data() + offset);
-            }
-        }
-        s.shown[s.back] = s.shown[1 - s.back];
-    }
-    s.last_patch.clear();
-    s.last_was_patch = false;
+    s.catch_up_back_buffer();
     Snapshot& old = s.shown[s.back];
     Snapshot now;
     now.valid = true;
@@ -366,6 +415,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         }
         now.segments.push_back(state);
     }
+    now.whole = whole;
     // The bounds in drawing order, from the states above (order points into rows).
     s.order_bounds.clear();
     for (const Segment* row : order) {
@@ -387,28 +437,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     const bool can_patch =
         s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
     if (can_patch) {
-        std::size_t i = 0;
-        std::size_t j = 0;
-        while (i < old.segments.size() || j < now.segments.size()) {
-            const SegmentState* a = i < old.segments.size() ? &old.segments[i] : nullptr;
-            const SegmentState* b = j < now.segments.size() ? &now.segments[j] : nullptr;
-            if (a && (!b || a->name < b->name)) {
-                add_damage(damage, a->bounds);
-                ++i;
-            } else if (b && (!a || b->name < a->name)) {
-                add_damage(damage, b->bounds);
-                ++j;
-            } else {
-                // Both exist here (the loop runs while one does); the test says so to the
-                // compiler, whose null-dereference analysis cannot see it.
-                if (a && b && a->revision != b->revision) {
-                    add_damage(damage, a->bounds);
-                    add_damage(damage, b->bounds);
-                }
-                ++i;
-                ++j;
-            }
-        }
+        add_changes(old, now, damage);
     }
     long long damaged_area = 0;
     for (DeviceBox& d : damage) {
@@ -423,7 +452,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         // in priority order, clipped to it.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
-        s.last_was_patch = true;
         std::vector<const Segment*> touching;
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
@@ -440,7 +468,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
                 }
             }
             pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
-            s.last_patch.push_back(d);
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
             s.stats.segments_drawn += touching.size();
