@@ -84,7 +84,7 @@ private:
             x1 = p.x > x1 ? p.x : x1;
             y0 = p.y < y0 ? p.y : y0;
             y1 = p.y > y1 ? p.y : y1;
-            nan = nan || p.x != p.x || p.y != p.y;
+            nan |= (p.x != p.x) | (p.y != p.y); // no branches: the loop stays straight
         }
         if (nan) {
             // The NaN coordinates' pixel_of is the least value; recompute exactly, per axis.

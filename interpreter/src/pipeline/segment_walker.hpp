@@ -258,9 +258,12 @@ private:
     Point device(Point world) const { return to_device_.apply(world); }
 
     const std::vector<Point>& device_points(std::span<const double> values) {
-        points_.clear();
-        for (std::size_t i = 0; i + 1 < values.size(); i += 2) {
-            points_.push_back(device({values[i], values[i + 1]}));
+        // Sized first, so that the loop is plain arithmetic (no capacity check a point).
+        const std::size_t count = values.size() / 2;
+        points_.resize(count);
+        Point* out = points_.data();
+        for (std::size_t i = 0; i < count; ++i) {
+            out[i] = device({values[2 * i], values[2 * i + 1]});
         }
         return points_;
     }
