@@ -1,5 +1,6 @@
-// Lines: integer Bresenham and DDA walkers (pure, over a plot callable), and the Canvas entry
-// points that stroke lines and polylines with a colour, a 16-bit style mask and a width.
+// Lines: integer Bresenham and DDA walkers (pure, over a plot callable), the Canvas entry
+// points that stroke lines and polylines with a colour, a 16-bit style mask and a width, and
+// the fast path of opaque solid 1-pixel lines (a fixed-point walk on the raw frame memory).
 // Bresenham (seeds 001, 002): one pixel per major-axis step, the minor offset carried in an
 // integer decision variable. DDA (seeds 000, 001, 003): steps = max(|dx|, |dy|), the minor
 // coordinate advanced by dminor/steps per step; here that fraction is kept exactly (numerator
