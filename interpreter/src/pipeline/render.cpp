@@ -18,6 +18,7 @@
 #include <df/interpreter.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace df {
 
@@ -26,17 +27,43 @@ namespace {
 
 class RasterSink {
 public:
-    RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect)
-        : canvas_(canvas), clip_rect_(clip_rect) {}
+    RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect, LinePath line_path)
+        : canvas_(canvas), lines_(canvas), clip_rect_(clip_rect), line_path_(line_path) {}
 
     void pick_id(std::int32_t) {}
 
     void polyline(std::span<const Point> points, raster::PolylineClosure closure,
                   const raster::Stroke& stroke, int& phase) {
+        if (line_path_ == LinePath::Reference) {
+            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
+            return;
+        }
+        // The line instruction's case, where the per-line set-up is what counts.
+        if (points.size() == 2 && closure == raster::PolylineClosure::Open &&
+            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+            lines_.line(points[0], points[1], stroke.color.argb, stroke.algorithm, phase);
+            return;
+        }
         raster::stroke_polyline(canvas_, points, closure, stroke, phase);
     }
 
+    void shape(std::span<const Point> points, raster::PolylineClosure closure,
+               const raster::Stroke& stroke) {
+        if (line_path_ == LinePath::Reference) {
+            int phase = 0;
+            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
+            return;
+        }
+        raster::stroke_shape(canvas_, points, closure, stroke);
+    }
+
     void area(std::span<const Point> points, const AreaStyle& style) {
+        // An area whose box (with its outline) misses the canvas's clip box, as most do in a
+        // band of the frame, draws nothing there.
+        const double pad = style.outline ? style.outline->width + 2.0 : 2.0;
+        if (misses_clip(points, pad)) {
+            return;
+        }
         if (style.paint) {
             clip::clip_polygon(points, clip_rect_, clipped_, scratch_);
             if (clipped_.size() >= 3) {
@@ -149,8 +176,31 @@ public:
     }
 
 private:
+    // Whether the box of the points, widened by pad, lies wholly beyond one side of the clip
+    // box (false for a point that is not finite: the rasterizers decide those).
+    bool misses_clip(std::span<const Point> points, double pad) const {
+        const raster::DeviceBox& clip = canvas_.clip();
+        double x0 = points.empty() ? 0.0 : points[0].x;
+        double x1 = x0;
+        double y0 = points.empty() ? 0.0 : points[0].y;
+        double y1 = y0;
+        for (const Point& p : points) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+                return false;
+            }
+            x0 = std::min(x0, p.x);
+            x1 = std::max(x1, p.x);
+            y0 = std::min(y0, p.y);
+            y1 = std::max(y1, p.y);
+        }
+        return x1 + pad < clip.x0 || x0 - pad > clip.x1 + 1.0 || y1 + pad < clip.y0 ||
+               y0 - pad > clip.y1 + 1.0;
+    }
+
     raster::Canvas& canvas_;
+    raster::OpaqueLines lines_;
     clip::ClipRect clip_rect_;
+    LinePath line_path_;
     clip::ClippedPolygon clipped_;
     clip::ClippedPolygon scratch_;
 };
@@ -175,18 +225,19 @@ void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
 
 void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
                    std::span<const Segment* const> order, PixelView frame,
-                   const raster::DeviceBox& pixels) {
+                   const raster::DeviceBox& pixels, LinePath line_path) {
     raster::Canvas canvas(frame, intersect(pixels, space.clip_pixels));
     if (canvas.clip().empty()) {
         return;
     }
     // Polygons are clipped to the whole clip region whatever part is drawn, so that any
     // partition of the frame (bands, damaged rectangles) gives the same pixels.
-    RasterSink sink(canvas, space.clip_rect);
+    RasterSink sink(canvas, space.clip_rect, line_path);
+    WalkBuffers buffers;
     for (const Segment* row : order) {
         const Transform2D to_device = space.window_to_device * row->attributes.transform;
         const SegmentView segment = file.view(*row);
-        SegmentWalker walker(segment, to_device, background, space.clip_rect, sink);
+        SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
         walker.walk();
         if (row->attributes.highlighting == Highlighting::On) {
             draw_highlight(canvas, bounds_of(segment, to_device, space, background));

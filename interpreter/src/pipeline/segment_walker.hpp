@@ -63,6 +63,8 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 // Sink concept (duck-typed):
 //   polyline(std::span<const Point> device, raster::PolylineClosure, const raster::Stroke&,
 //            int& phase)   // the pattern phase runs on and is updated
+//   shape(std::span<const Point> device, raster::PolylineClosure, const raster::Stroke&)
+//            // optional: polyline from phase 0 with the final phase unused
 //   area(std::span<const Point> device, const AreaStyle&)          // polygon: fill + outline
 //   box(Point a, Point b, const raster::Paint&)                     // axis-aligned filled box
 //   conic(const DeviceConic&, ConicPart, const AreaStyle&, const raster::Stroke&, Filled)
@@ -72,6 +74,13 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 //   pick_id(std::int32_t)   // the pick id of the primitives that follow
 enum class Filled : std::uint8_t { No, Yes };
 
+// Scratch space for device points, kept by a caller that walks many segments so that a walk
+// allocates only while the largest primitive grows.
+struct WalkBuffers {
+    std::vector<Point> points;
+    std::vector<Point> curve;
+};
+
 template <class Sink>
 class SegmentWalker {
 public:
@@ -79,8 +88,15 @@ public:
     // are skipped before any flattening.
     SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
                   const clip::ClipRect& visible, Sink& sink)
+        : SegmentWalker(view, to_device, background, visible, sink, own_buffers_) {}
+    SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
+                  const clip::ClipRect& visible, Sink& sink, WalkBuffers& buffers)
         : view_(view), to_device_(to_device), background_(background), visible_(visible),
-          sink_(sink) {}
+          sink_(sink), points_(buffers.points), curve_(buffers.curve), device_pen_(device(pen_)) {
+        update_stroke();
+    }
+    SegmentWalker(const SegmentWalker&) = delete;
+    SegmentWalker& operator=(const SegmentWalker&) = delete;
 
     void walk() {
         for (const Instruction& instruction : view_.instructions) {
@@ -106,18 +122,28 @@ public:
     const AttributeState& state() const { return state_; }
 
     // ---- attributes -----------------------------------------------------------------------
-    void operator()(const op::SetColor& o) { state_.color = o.color; }
+    void operator()(const op::SetColor& o) {
+        state_.color = o.color;
+        stroke_.color = o.color;
+    }
     void operator()(const op::SetLineStyle& o) {
         state_.line_style = o.style;
         state_.line_pattern = o.pattern;
+        update_stroke();
     }
-    void operator()(const op::SetLineWidth& o) { state_.line_width = o.width; }
+    void operator()(const op::SetLineWidth& o) {
+        state_.line_width = o.width;
+        update_stroke();
+    }
     void operator()(const op::SetFill& o) {
         state_.fill_style = o.style;
         state_.fill_color = o.color;
         state_.fill_pattern = o.pattern;
     }
-    void operator()(const op::SetLineAlgorithm& o) { state_.line_algorithm = o.algorithm; }
+    void operator()(const op::SetLineAlgorithm& o) {
+        state_.line_algorithm = o.algorithm;
+        update_stroke();
+    }
     void operator()(const op::SetTextSize& o) { state_.text_size = o.scale; }
     void operator()(const op::SetTextDirection& o) { state_.text_direction = o.direction; }
     void operator()(const op::SetMarker& o) { state_.marker = o.type; }
@@ -129,28 +155,26 @@ public:
     // ---- primitives -----------------------------------------------------------------------
     void operator()(const op::Move& o) {
         pen_ = o.to;
+        device_pen_ = device(o.to);
         phase_ = 0;
     }
     void operator()(const op::Line& o) {
         // Consecutive lines from the pen form a polyline: the pattern runs on across them.
-        const Point ends[2] = {device(pen_), device(o.to)};
-        const raster::Stroke s = stroke();
-        sink_.polyline(ends, raster::PolylineClosure::Open, s, phase_);
+        const Point ends[2] = {device_pen_, device(o.to)};
+        sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
         pen_ = o.to;
+        device_pen_ = ends[1];
     }
     void operator()(const op::Dot& o) { sink_.dot(device(o.at), state_.color); }
     void operator()(const op::Polyline& o) {
-        const auto& pts = device_points(view_[o.points]);
-        int phase = 0;
-        sink_.polyline(pts, raster::PolylineClosure::Open, stroke(), phase);
+        shape(device_points(view_[o.points]), raster::PolylineClosure::Open, stroke());
     }
     void operator()(const op::Polygon& o) { sink_.area(device_points(view_[o.points]), area()); }
     void operator()(const op::Rect& o) {
         const auto v = view_[o.corners];
         const Point corners[4] = {device({v[0], v[1]}), device({v[2], v[1]}), device({v[2], v[3]}),
                                   device({v[0], v[3]})};
-        int phase = 0;
-        sink_.polyline(corners, raster::PolylineClosure::Closed, stroke(), phase);
+        shape(corners, raster::PolylineClosure::Closed, stroke());
     }
     void operator()(const op::Bar& o) {
         // BGI's bar: the interior only, in the fill style.
@@ -250,9 +274,12 @@ private:
     Point device(Point world) const { return to_device_.apply(world); }
 
     const std::vector<Point>& device_points(std::span<const double> values) {
-        points_.clear();
-        for (std::size_t i = 0; i + 1 < values.size(); i += 2) {
-            points_.push_back(device({values[i], values[i + 1]}));
+        // Sized first, so that the loop is plain arithmetic (no capacity check a point).
+        const std::size_t count = values.size() / 2;
+        points_.resize(count);
+        Point* out = points_.data();
+        for (std::size_t i = 0; i < count; ++i) {
+            out[i] = device({values[2 * i], values[2 * i + 1]});
         }
         return points_;
     }
@@ -285,9 +312,11 @@ private:
                y1 >= visible_.ymin - pad && y0 <= visible_.ymax + pad;
     }
 
-    raster::Stroke stroke() const {
-        return raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
-                              static_cast<int>(state_.line_width), state_.line_algorithm};
+    const raster::Stroke& stroke() const { return stroke_; }
+    void update_stroke() {
+        stroke_ =
+            raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
+                           static_cast<int>(state_.line_width), state_.line_algorithm};
     }
 
     std::optional<raster::Paint> fill_paint() const {
@@ -304,9 +333,29 @@ private:
         return style;
     }
 
-    void stroke_curve() {
-        int phase = 0;
-        sink_.polyline(curve_, raster::PolylineClosure::Open, stroke(), phase);
+    void stroke_curve() { shape(curve_, raster::PolylineClosure::Open, stroke()); }
+
+    // A polyline whose pattern starts at phase 0 and whose final phase nobody needs: a sink
+    // may take a shorter path for it (RasterSink: no pattern bookkeeping for solid strokes).
+    void shape(std::span<const Point> points, raster::PolylineClosure closure,
+               const raster::Stroke& line) {
+        if constexpr (requires { sink_.shape(points, closure, line); }) {
+            sink_.shape(points, closure, line);
+        } else {
+            int phase = 0;
+            sink_.polyline(points, closure, line, phase);
+        }
+    }
+
+    // hypot, without the library call when the map has no rotation (hypot(x, ±0) is |x|).
+    static double length(double x, double y) {
+        if (y == 0.0) {
+            return std::fabs(x);
+        }
+        if (x == 0.0) {
+            return std::fabs(y);
+        }
+        return std::hypot(x, y);
     }
 
     // BGI's angle convention: an end before the start goes round through 0.
@@ -332,8 +381,8 @@ private:
         // The composed linear map on the conic's axes: columns (a rx, d rx) and (b ry, e ry).
         const Transform2D& m = to_device_;
         const double ax = m.a() * rx, ay = m.d() * rx, bx = m.b() * ry, by = m.e() * ry;
-        const double big_rx = std::hypot(ax, bx);
-        const double big_ry = std::hypot(ay, by);
+        const double big_rx = length(ax, bx);
+        const double big_ry = length(ay, by);
         const Point c = device(center);
         // The device conic's extent is c ± (big_rx, big_ry) whatever its rotation.
         if (!box_visible(c.x - big_rx, c.y - big_ry, c.x + big_rx, c.y + big_ry)) {
@@ -395,23 +444,25 @@ private:
             sink_.area(points_, style);
             return;
         }
-        int phase = 0;
-        sink_.polyline(points_,
-                       part == ConicPart::Whole ? raster::PolylineClosure::Closed
-                                                : raster::PolylineClosure::Open,
-                       line, phase);
+        shape(points_,
+              part == ConicPart::Whole ? raster::PolylineClosure::Closed
+                                       : raster::PolylineClosure::Open,
+              line);
     }
 
+    WalkBuffers own_buffers_; // used unless the caller lends its own
     const SegmentView& view_;
     Transform2D to_device_;
     Color background_;
     clip::ClipRect visible_;
     Sink& sink_;
+    std::vector<Point>& points_;
+    std::vector<Point>& curve_;
     AttributeState state_{};
+    raster::Stroke stroke_; // of state_, kept up to date by the attribute instructions
     Point pen_{};
+    Point device_pen_; // device(pen_)
     int phase_ = 0;
-    std::vector<Point> points_;
-    std::vector<Point> curve_;
 };
 
 } // namespace df::pipeline

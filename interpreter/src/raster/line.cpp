@@ -301,9 +301,11 @@ private:
 
 class MaskWriter {
 public:
+    // An empty box (however far its corners are apart) is an empty mask.
     explicit MaskWriter(DeviceBox box)
-        : box_(box), columns_(box.x1 - box.x0 + 1),
-          cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(box.y1 - box.y0 + 1),
+        : box_(box.empty() ? DeviceBox{} : box), columns_(box_.x1 - box_.x0 + 1),
+          cells_(static_cast<std::size_t>(columns_) *
+                     static_cast<std::size_t>(box_.y1 - box_.y0 + 1),
                  0) {}
 
     const DeviceBox& box() const { return box_; }
@@ -597,7 +599,198 @@ std::int64_t solid_thin_line(Canvas& canvas, Point a, Point b, Color color,
     return plan.length;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The fast path for opaque, solid, 1-pixel polylines: each point converted to its pixel once,
+// and a segment whose two end pixels lie in the clip box walked straight on the memory with no
+// step range. Drawing a pixel twice in one opaque colour changes nothing, so such a segment is
+// walked whole even where stroke_segments leaves out a shared vertex; every other segment takes
+// stroke_segments' own steps, and the pattern index is carried on by its rules.
+
+struct VertexPixel {
+    std::int64_t x = 0;
+    std::int64_t y = 0;
+    bool exact = false;  // finite and within exact_coordinate_limit
+    bool inside = false; // and in the clip box
+};
+
+// The pixels that points name, classified against a clip box.
+class VertexClassifier {
+public:
+    explicit VertexClassifier(const DeviceBox& clip)
+        : clip_(clip), x0_(clip.x0), y0_(clip.y0), x_end_(clip.x1 + 1.0), y_end_(clip.y1 + 1.0) {}
+
+    VertexPixel operator()(Point p) const {
+        VertexPixel v;
+        if (p.x >= x0_ && p.x < x_end_ && p.y >= y0_ && p.y < y_end_) {
+            // Inside a clip box of non-negative pixels floor is truncation.
+            v.x = static_cast<std::int64_t>(p.x);
+            v.y = static_cast<std::int64_t>(p.y);
+            v.exact = true;
+            v.inside = true;
+            return v;
+        }
+        v.exact = within_exact_limit(p); // false for NaN and infinities
+        if (v.exact) {
+            v.x = floor_to_int64(p.x);
+            v.y = floor_to_int64(p.y);
+            v.inside = inside(clip_, v.x, v.y);
+        }
+        return v;
+    }
+
+private:
+    DeviceBox clip_;
+    double x0_;
+    double y0_;
+    double x_end_;
+    double y_end_;
+};
+
+void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                        const Stroke& stroke, std::int64_t& index) {
+    const DeviceBox& clip = canvas.clip();
+    if (clip.empty()) {
+        // Nothing to draw; the pattern index still runs on.
+        const Shape shape(stroke);
+        MaskWriter nothing(DeviceBox{});
+        stroke_segments(nothing, points, closure, shape, index);
+        return;
+    }
+    const std::uint32_t value = stroke.color.argb;
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const top = canvas.row(canvas.height() - 1);
+    const int height = canvas.height();
+    const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
+    const Shape shape(stroke);
+    CanvasWriter writer(canvas, stroke.color);
+
+    const std::size_t count = points.size();
+    const bool closed = closure == PolylineClosure::Closed;
+    const std::size_t segments = closed ? count : count - 1;
+    bool first_finite = false;
+    bool previous_finite = false;
+    const VertexClassifier vertex_of(clip);
+    const VertexPixel first = vertex_of(points[0]);
+    VertexPixel a = first;
+    for (std::size_t i = 0; i < segments; ++i) {
+        const VertexPixel b = i + 1 < count ? vertex_of(points[i + 1]) : first;
+        const bool last_segment = i + 1 == segments;
+        std::int64_t length = 0;
+        std::int64_t skip_first = previous_finite ? 1 : 0;
+        std::int64_t skip_last = 0;
+        if (a.exact && b.exact) {
+            if (i == 0) {
+                first_finite = true;
+            }
+            skip_last = closed && last_segment && first_finite ? 1 : 0;
+            const std::int64_t adx = b.x > a.x ? b.x - a.x : a.x - b.x;
+            const std::int64_t ady = b.y > a.y ? b.y - a.y : a.y - b.y;
+            length = std::max(adx, ady);
+            if (a.inside && b.inside) {
+                opaque_walk_memory(top + (height - 1 - a.y) * stride + a.x, stride, b.x - a.x,
+                                   b.y - a.y, stroke.algorithm, value);
+            } else if (std::max(a.x, b.x) >= clip.x0 && std::min(a.x, b.x) <= clip.x1 &&
+                       std::max(a.y, b.y) >= clip.y0 && std::min(a.y, b.y) <= clip.y1) {
+                const LineWalk w = line_walk(a.x, a.y, b.x, b.y, stroke.algorithm);
+                StepRange range = steps_inside(w, box);
+                range.first = std::max(range.first, skip_first);
+                range.last = std::min(range.last, w.steps - skip_last);
+                if (!range.empty()) {
+                    draw_thin(canvas, w, range, stroke.color, 0xFFFF);
+                }
+            }
+        } else {
+            const SegmentPlan plan =
+                plan_segment(points[i], points[(i + 1) % count], stroke.algorithm);
+            if (plan.kind == SegmentKind::NotFinite) {
+                previous_finite = false;
+                a = b;
+                continue;
+            }
+            if (i == 0) {
+                first_finite = true;
+            }
+            skip_last = closed && last_segment && first_finite ? 1 : 0;
+            const std::int64_t base = index - skip_first;
+            if (plan.kind == SegmentKind::Walk) {
+                draw_walk(writer, plan.walk, {skip_first, plan.walk.steps - skip_last},
+                          base + plan.start_index, shape);
+            }
+            length = plan.length;
+        }
+        // stroke_segments' rule for the index after the segment's last pixel.
+        const std::int64_t base = index - skip_first;
+        index = (base + std::max(length - skip_last, skip_first - 1) + 1) & 15;
+        previous_finite = true;
+        a = b;
+    }
+}
+
+// stroke_shape's opaque solid 1-pixel polyline: each segment drawn whole (a shared vertex
+// drawn twice in one opaque colour changes nothing, so the pixels are stroke_segments'), with
+// no pattern index. A vertex's code: 0 inside the clip box, else the sides it lies beyond (1
+// left, 2 right, 4 below, 8 above) when it is within the exact range, else 16 (far or not
+// finite). A segment whose ends share a side is invisible; one with both ends inside is walked
+// straight on the memory; any other is clipped to its visible steps.
+void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
+                              PolylineClosure closure, const Stroke& stroke) {
+    const DeviceBox& clip = canvas.clip();
+    if (clip.empty()) {
+        return;
+    }
+    const double x0 = clip.x0;
+    const double y0 = clip.y0;
+    const double x_end = clip.x1 + 1.0;
+    const double y_end = clip.y1 + 1.0;
+    const auto code_of = [&](Point p) -> unsigned {
+        if (p.x >= x0 && p.x < x_end && p.y >= y0 && p.y < y_end) {
+            return 0;
+        }
+        if (!within_exact_limit(p)) {
+            return 16;
+        }
+        return (p.x < x0 ? 1u : 0u) | (p.x >= x_end ? 2u : 0u) | (p.y < y0 ? 4u : 0u) |
+               (p.y >= y_end ? 8u : 0u);
+    };
+    const std::uint32_t value = stroke.color.argb;
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const bottom = canvas.row(0);
+    const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
+    const std::size_t count = points.size();
+    const std::size_t segments = closure == PolylineClosure::Closed ? count : count - 1;
+    Point a = points[0];
+    unsigned code_a = code_of(a);
+    for (std::size_t i = 0; i < segments; ++i) {
+        const Point b = points[i + 1 < count ? i + 1 : 0];
+        const unsigned code_b = code_of(b);
+        if ((code_a | code_b) == 0) {
+            // Inside a clip box of non-negative pixels floor is truncation.
+            const auto ax = static_cast<std::int64_t>(a.x);
+            const auto ay = static_cast<std::int64_t>(a.y);
+            opaque_walk_memory(bottom - ay * stride + ax, stride,
+                               static_cast<std::int64_t>(b.x) - ax,
+                               static_cast<std::int64_t>(b.y) - ay, stroke.algorithm, value);
+        } else if ((code_a & code_b & 15u) == 0) {
+            const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
+            if (plan.kind == SegmentKind::Walk) {
+                const StepRange range = steps_inside(plan.walk, box);
+                if (!range.empty()) {
+                    draw_thin(canvas, plan.walk, range, stroke.color, 0xFFFF);
+                }
+            }
+        }
+        a = b;
+        code_a = code_b;
+    }
+}
+
 } // namespace
+
+void OpaqueLines::line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm,
+                               int& phase) {
+    phase = static_cast<int>(normalized_phase(phase));
+    stroke_line(canvas_, a, b, Stroke{Color{argb}, 0xFFFF, 1, algorithm}, phase);
+}
 
 void draw_line(Canvas& canvas, Point a, Point b, Color color, LineAlgorithm algorithm) {
     solid_thin_line(canvas, a, b, color, algorithm);
@@ -627,6 +820,40 @@ void stroke_line(Canvas& canvas, Point a, Point b, const Stroke& stroke, int& ph
 
 void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                      const Stroke& stroke, int& phase) {
+    if (points.empty()) {
+        return;
+    }
+    if (points.size() == 1) {
+        stroke_line(canvas, points[0], points[0], stroke, phase);
+        return;
+    }
+    const bool thin_solid = stroke.mask == 0xFFFF && stroke.width <= 1;
+    if (thin_solid && points.size() == 2 && closure == PolylineClosure::Open) {
+        phase = static_cast<int>(normalized_phase(phase)); // as the reference leaves it
+        stroke_line(canvas, points[0], points[1], stroke, phase);
+        return;
+    }
+    if (thin_solid && stroke.color.opaque()) {
+        std::int64_t index = normalized_phase(phase);
+        stroke_thin_opaque(canvas, points, closure, stroke, index);
+        phase = static_cast<int>(index);
+        return;
+    }
+    stroke_polyline_reference(canvas, points, closure, stroke, phase);
+}
+
+void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
+                  const Stroke& stroke) {
+    if (points.size() >= 2 && stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+        stroke_thin_opaque_shape(canvas, points, closure, stroke);
+        return;
+    }
+    int phase = 0;
+    stroke_polyline(canvas, points, closure, stroke, phase);
+}
+
+void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
+                               PolylineClosure closure, const Stroke& stroke, int& phase) {
     if (points.empty()) {
         return;
     }
