@@ -290,7 +290,7 @@ void render_range(const DisplayFile& file, const View& view, SegmentName name, s
     raster::Canvas canvas(frame, space && fitted.width > 0 && fitted.height > 0 ? space->clip_pixels
                                                                                 : nothing);
     const clip::ClipRect clip_rect = space ? space->clip_rect : clip::ClipRect{0, 0, 0, 0};
-    pipeline::RasterSink sink(canvas, clip_rect);
+    pipeline::RasterSink sink(canvas, clip_rect, pipeline::LinePath::Fast);
     const SegmentView segment = file.view(*row);
     const Transform2D to_device =
         (space ? space->window_to_device : Transform2D{}) * row->attributes.transform;

@@ -116,6 +116,9 @@ public:
         state_ = playback.attributes;
         pen_ = playback.pen;
         phase_ = playback.pattern_phase;
+        // What the walker caches from the state and the pen.
+        device_pen_ = device(pen_);
+        update_stroke();
     }
     PlaybackState playback() const { return PlaybackState{state_, pen_, phase_}; }
 
