@@ -14,3 +14,6 @@ target_compile_features(bgi PUBLIC cxx_std_20)
 target_link_libraries(bgi PUBLIC df::interpreter PRIVATE SDL2::SDL2)
 set_target_properties(bgi PROPERTIES POSITION_INDEPENDENT_CODE ON)
 df_set_warnings(bgi)
+
+# bgi-driver: the DOS shims' sources (src/dos) in this library, and the dfbgi driver (tools/).
+include(src/dos/shims.cmake)

@@ -62,6 +62,7 @@ install(CODE "
 
 # The tests need Catch2 and the tests/ helpers: defined once the top-level directory is done.
 if(DF_BUILD_TESTS)
-  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR}
-    CALL include ${CMAKE_CURRENT_SOURCE_DIR}/dfbgi_tests.cmake)
+  # (a deferred call's arguments are expanded when it runs: EVAL puts the path in now)
+  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${PROJECT_SOURCE_DIR}\"
+    CALL include \"${CMAKE_CURRENT_SOURCE_DIR}/dfbgi_tests.cmake\")")
 endif()

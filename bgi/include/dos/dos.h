@@ -80,7 +80,8 @@ struct SREGS {
 /* Emulated: INT 33h (mouse) functions 0 1 2 3 4 5 6 7 8, INT 16h (keyboard) 0 1 2, INT 10h
    functions 0 (set video mode: ignored) and 0Fh. Any other call sets cflag and writes a notice
    on stderr once. In a headless run each scripted click (DFBGI_MOUSE) is seen by function 3 as
-   one poll with the button down and the next with it up. */
+   one poll with the button down and the next with it up, and a poll with no button down lets
+   the program clock run 1 ms (so that waiting for a click that never comes ends at a cap). */
 int int86(int interrupt_number, union REGS* in, union REGS* out);
 int int86x(int interrupt_number, union REGS* in, union REGS* out, struct SREGS* segments);
 void segread(struct SREGS* segments);

@@ -70,8 +70,6 @@ struct Mouse {
     int set_y = 0;
     int real_x_when_set = 0;
     int real_y_when_set = 0;
-    bool headless_button_down = false;
-    Click last_click;
     std::vector<Click> unreported_presses;
     std::vector<Click> unreported_releases;
 };
@@ -91,36 +89,22 @@ void take_new_clicks() {
     while (dfbgi_next_click(&click.x, &click.y, &click.button) != 0) {
         state.unreported_presses.push_back(click);
         state.unreported_releases.push_back(click);
-        state.last_click = click;
     }
 }
 
-// Function 3: position and buttons held. A headless run has no held buttons, only the script's
-// clicks: each is one poll with its button down, then one with it up.
+// Function 3: position and buttons held. In a headless run the runtime shows each scripted
+// click as one poll with its button down and the next with it up; a poll that finds nothing
+// lets the program's clock run a millisecond, so that a loop waiting for a click that will
+// never come reaches the frame or time cap instead of spinning for ever.
 void mouse_status(int& x, int& y, int& buttons) {
     Mouse& state = mouse();
-    if (dfbgi_is_headless() != 0) {
-        if (state.headless_button_down) {
-            state.headless_button_down = false;
-            buttons = 0;
-        } else {
-            Click click;
-            if (dfbgi_next_click(&click.x, &click.y, &click.button) != 0) {
-                state.unreported_presses.push_back(click);
-                state.unreported_releases.push_back(click);
-                state.last_click = click;
-                state.headless_button_down = true;
-                buttons = click.button;
-            } else {
-                buttons = 0;
-            }
-        }
-        x = state.last_click.x;
-        y = state.last_click.y;
-    } else if (dfbgi_mouse_state(&x, &y, &buttons) == 0) {
+    if (dfbgi_mouse_state(&x, &y, &buttons) == 0) {
         x = 0;
         y = 0;
         buttons = 0;
+    }
+    if (dfbgi_is_headless() != 0 && buttons == 0) {
+        dfbgi_delay(1);
     }
     if (state.position_set) {
         if (x == state.real_x_when_set && y == state.real_y_when_set) {
@@ -164,11 +148,12 @@ void button_events(std::vector<Click>& events, int button_number, union REGS& re
 void mouse_call(union REGS& result) {
     Mouse& state = mouse();
     switch (result.x.ax) {
-    case 0: { // reset: is there a mouse, and how many buttons
+    case 0: { // reset: is there a mouse (a graphics window), and how many buttons
         int x = 0;
         int y = 0;
         int buttons = 0;
-        const bool present = dfbgi_mouse_state(&x, &y, &buttons) != 0;
+        // (a headless run's mouse_state would take a scripted click)
+        const bool present = dfbgi_is_headless() != 0 || dfbgi_mouse_state(&x, &y, &buttons) != 0;
         state = Mouse{};
         result.x.ax = present ? 0xFFFFu : 0u;
         result.x.bx = present ? 3u : 0u;
@@ -191,10 +176,7 @@ void mouse_call(union REGS& result) {
         int x = 0;
         int y = 0;
         int buttons = 0;
-        if (dfbgi_is_headless() != 0) {
-            x = state.last_click.x;
-            y = state.last_click.y;
-        } else {
+        if (dfbgi_is_headless() == 0) {
             dfbgi_mouse_state(&x, &y, &buttons);
         }
         state.position_set = true;
