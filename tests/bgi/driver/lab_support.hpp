@@ -33,10 +33,10 @@ struct CommandResult {
     std::string output; // stdout and stderr
 };
 
-// Runs a shell command line, collecting what it prints.
+// Runs a shell command line, collecting what it prints on stdout (add 2>&1 for stderr too).
 inline CommandResult run_command(const std::string& command_line) {
     CommandResult result;
-    FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
+    FILE* pipe = popen(command_line.c_str(), "r");
     if (pipe == nullptr) {
         return result;
     }
@@ -91,7 +91,8 @@ inline void check_lab_program(const std::string& program, const LabScript& scrip
     command += " " + shell_quote(source.string());
     const fs::path input = lab_programs_dir() / (stem + ".in");
     command += " < " + shell_quote(fs::exists(input) ? input.string() : std::string("/dev/null"));
-    command += " > " + shell_quote((out_dir / "stdout.txt").string());
+    // the program's stdout to a file, dfbgi's and the program's stderr into the test's output
+    command += " 2>&1 > " + shell_quote((out_dir / "stdout.txt").string());
     INFO("command: " << command);
     const CommandResult ran = run_command(command);
     INFO("output:\n" << ran.output);
