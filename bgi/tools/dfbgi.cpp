@@ -565,7 +565,7 @@ int build(const Toolchain& toolchain, const std::vector<fs::path>& sources, cons
             }
         }
         std::cerr << message << "\n";
-        summary += (summary.empty() ? "" : "; ") + message.substr(7);
+        summary += (summary.empty() ? "" : "\n") + message.substr(7);
     }
     if (failure_summary != nullptr) {
         *failure_summary = missing.empty() ? "does not link: " + linked.output : summary;
@@ -638,6 +638,7 @@ struct Graded {
     std::string name;
     std::string status; // "ok", "exit 3", "does not compile", "timed out"...
     std::string detail;
+    std::string short_detail; // for the sheet: paths cut to file names, plain ASCII quotes
     std::optional<df::Framebuffer> picture;
 };
 
@@ -679,7 +680,7 @@ void copy_scaled(const df::Framebuffer& source, df::Framebuffer& target, int lef
 
 // A caption line drawn with the interpreter's 8x8 font straight into the sheet.
 void draw_caption(df::Framebuffer& sheet, int left, int top, int width, const std::string& text,
-                  df::Color color) {
+                  df::Color color, df::Color background = df::Color{0xFF202020u}) {
     df::DisplayFile file;
     file.set_color(color);
     const std::size_t fits = static_cast<std::size_t>(std::max(0, (width - 4) / 8));
@@ -687,7 +688,7 @@ void draw_caption(df::Framebuffer& sheet, int left, int top, int width, const st
     df::View view;
     view.width = width;
     view.height = 12;
-    view.background = df::Color{0xFF202020u};
+    view.background = background;
     df::PixelView target{sheet.data() + static_cast<std::ptrdiff_t>(top) * sheet.width() + left,
                          width, 12, sheet.width()};
     df::render(file, view, target);
@@ -715,6 +716,23 @@ void write_contact_sheet(const std::vector<Graded>& graded, const fs::path& path
             for (int r = 0; r < thumbnail_height; ++r) {
                 for (int x = 0; x < thumbnail_width; ++x) {
                     sheet.view().at(left + x, top + r) = 0xFF501818u; // no picture: dark red
+                }
+            }
+            // the first lines of why, wrapped to the tile
+            const std::size_t columns_of_text = static_cast<std::size_t>(thumbnail_width - 8) / 8;
+            std::istringstream detail(entry.short_detail);
+            std::string line;
+            int row = 0;
+            while (row < 18 && std::getline(detail, line)) {
+                for (std::size_t at = 0; row < 18 && (at < line.size() || at == 0);
+                     at += columns_of_text) {
+                    draw_caption(sheet, left + 2, top + 4 + row * 12, thumbnail_width - 4,
+                                 line.substr(at, columns_of_text), df::Color{0xFFFFC0C0u},
+                                 df::Color{0xFF501818u});
+                    ++row;
+                    if (line.empty()) {
+                        break;
+                    }
                 }
             }
         }
@@ -817,6 +835,12 @@ int grade(const Toolchain& toolchain, const GradeOptions& options,
     fs::create_directories(options.output_directory / "bin");
     std::vector<Graded> graded;
     int failures = 0;
+    auto shorten = [](std::string text, const std::vector<fs::path>& files) {
+        for (const fs::path& file : files) {
+            text = replace_all(text, file.string(), file.filename().string());
+        }
+        return replace_all(replace_all(text, "\xe2\x80\x98", "'"), "\xe2\x80\x99", "'");
+    };
     for (const auto& [name, files] : programs) {
         Graded entry;
         entry.name = name;
@@ -827,6 +851,7 @@ int grade(const Toolchain& toolchain, const GradeOptions& options,
             entry.status =
                 failure.rfind("does not compile", 0) == 0 ? "does not compile" : "does not link";
             entry.detail = failure;
+            entry.short_detail = shorten(failure, files);
             ++failures;
             graded.push_back(std::move(entry));
             continue;
@@ -844,6 +869,7 @@ int grade(const Toolchain& toolchain, const GradeOptions& options,
         process.timeout_ms = options.timeout_seconds * 1000;
         const ProcessResult ran = run_process({binary.string()}, process);
         entry.detail = read_whole_file(*process.stdout_file).value_or("");
+        entry.short_detail = shorten(entry.detail, files);
         if (ran.timed_out) {
             entry.status = "timed out after " + std::to_string(options.timeout_seconds) + " s";
         } else if (ran.status != 0) {

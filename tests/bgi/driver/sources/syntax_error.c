@@ -1,0 +1,7 @@
+#include <graphics.h>
+
+void main()
+{
+    int gd = DETECT, gm
+    initgraph(&gd, &gm, "");
+}

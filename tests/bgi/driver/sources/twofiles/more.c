@@ -1,0 +1,6 @@
+int shared;
+
+int twice_plus(int n)
+{
+    return shared + 2 * n;
+}
