@@ -12,3 +12,11 @@ target_compile_definitions(dfbgi_tests PRIVATE
 df_set_warnings(dfbgi_tests)
 add_dependencies(dfbgi_tests dfbgi)
 catch_discover_tests(dfbgi_tests TEST_PREFIX "dfbgi_tests: " PROPERTIES LABELS bgi)
+
+add_test(NAME "dfbgi: installed, it builds and runs a lab program from its prefix"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPROGRAM=${PROJECT_SOURCE_DIR}/tests/bgi/programs/koch_curve.c
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/dfbgi-install-check
+          -P ${PROJECT_SOURCE_DIR}/bgi/tools/dfbgi_install_check.cmake)
+set_tests_properties("dfbgi: installed, it builds and runs a lab program from its prefix"
+  PROPERTIES LABELS bgi)

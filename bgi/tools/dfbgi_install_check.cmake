@@ -1,0 +1,30 @@
+# Installs the build into a scratch prefix and has the installed dfbgi build and run a lab
+# program headless from there (its headers and libraries, not the build tree's).
+# -DBUILD_DIR=... -DPROGRAM=... -DWORK_DIR=...
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
+                RESULT_VARIABLE installed OUTPUT_QUIET)
+if(NOT installed EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed: ${installed}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/dfbgi -v ${PROGRAM} -o ${WORK_DIR}/program
+                RESULT_VARIABLE built ERROR_VARIABLE commands)
+if(NOT built EQUAL 0)
+  message(FATAL_ERROR "the installed dfbgi did not build ${PROGRAM}:\n${commands}")
+endif()
+foreach(expected "${WORK_DIR}/prefix/include/dfbgi/dos" "${WORK_DIR}/prefix/lib/dfbgi/libbgi.a")
+  string(FIND "${commands}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the installed dfbgi does not use ${expected}:\n${commands}")
+  endif()
+endforeach()
+string(FIND "${commands}" "${BUILD_DIR}/bgi" in_build_tree)
+if(NOT in_build_tree EQUAL -1)
+  message(FATAL_ERROR "the installed dfbgi uses the build tree:\n${commands}")
+endif()
+set(ENV{DFBGI_HEADLESS} 1)
+set(ENV{DFBGI_OUTPUT} ${WORK_DIR}/final.png)
+execute_process(COMMAND ${WORK_DIR}/program RESULT_VARIABLE ran ERROR_QUIET INPUT_FILE /dev/null)
+if(NOT ran EQUAL 0 OR NOT EXISTS ${WORK_DIR}/final.png)
+  message(FATAL_ERROR "the program built by the installed dfbgi failed: ${ran}")
+endif()
