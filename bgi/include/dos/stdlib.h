@@ -17,8 +17,10 @@
 
 #include <dfbgi/runtime.h>
 
+/* The same definition as graphics.h's: variadic, so that a C++ library's random(a, b) still
+   compiles (under the new name). */
 #ifndef random
-#define random(n) dfbgi_random(n)
+#define random(...) dfbgi_random(__VA_ARGS__)
 #endif
 #ifndef randomize
 #define randomize() dfbgi_randomize()
