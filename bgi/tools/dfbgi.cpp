@@ -448,10 +448,6 @@ std::string hint_for(const std::string& symbol) {
     return found == hints.end() ? std::string() : found->second;
 }
 
-std::string printable(const fs::path& path) {
-    return path.string();
-}
-
 // Compiles and links the program into `output`; returns 0 or the status to exit with, after
 // printing the compiler's messages (or ours, for symbols we do not provide).
 int build(const Toolchain& toolchain, const std::vector<fs::path>& sources, const fs::path& output,
@@ -462,7 +458,6 @@ int build(const Toolchain& toolchain, const std::vector<fs::path>& sources, cons
     for (const fs::path& source : sources) {
         files.push_back(preparer.prepare(source, std::nullopt));
     }
-    const bool link_cxx = true; // the bgi library is C++
     std::vector<std::string> objects;
     int index = 0;
     for (const PreparedFile& file : files) {
@@ -517,14 +512,14 @@ int build(const Toolchain& toolchain, const std::vector<fs::path>& sources, cons
             if (failure_summary != nullptr) {
                 *failure_summary = "does not compile: " + compiled.output;
             }
-            std::cerr << "dfbgi: " << printable(file.original) << " does not compile\n";
+            std::cerr << "dfbgi: " << file.original.string() << " does not compile\n";
             return 1;
         }
         objects.push_back(object.string());
     }
 
-    std::vector<std::string> link = {link_cxx ? environment_or("DFBGI_CXX", "c++")
-                                              : environment_or("DFBGI_CC", "cc")};
+    // linked as C++ whatever the program's language: the bgi library is C++
+    std::vector<std::string> link = {environment_or("DFBGI_CXX", "c++")};
     link.insert(link.end(), objects.begin(), objects.end());
     link.insert(link.end(), {"-o", output.string()});
     link.insert(link.end(), toolchain.link_arguments.begin(), toolchain.link_arguments.end());
@@ -547,11 +542,11 @@ int build(const Toolchain& toolchain, const std::vector<fs::path>& sources, cons
     }
     std::string summary;
     for (const auto& symbol : missing) {
-        std::string program = printable(sources.front());
+        std::string program = sources.front().string();
         for (const fs::path& source : sources) {
             if (!symbol.file.empty() && (symbol.file == source.string() ||
                                          fs::path(symbol.file).filename() == source.filename())) {
-                program = printable(source);
+                program = source.string();
             }
         }
         std::string message;
