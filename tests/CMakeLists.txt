@@ -137,7 +137,7 @@ catch_discover_tests(bgi_tests TEST_PREFIX "bgi_tests: "
 # of the scripted keys end a program that would run forever, with its last frame written; with
 # no display and not headless a program says to set DFBGI_HEADLESS and exits with status 3.
 enable_language(C)
-foreach(program override_program forever_program)
+foreach(program override_program forever_program window_program)
   add_executable(bgi_${program} bgi/link/${program}.c)
   target_link_libraries(bgi_${program} PRIVATE df::bgi)
   set_target_properties(bgi_${program} PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
@@ -178,6 +178,19 @@ set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
 set_tests_properties("bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
   PROPERTIES LABELS bgi PASS_REGULAR_EXPRESSION "DFBGI_HEADLESS=1")
+
+# The BGI window under Xvfb (with the viewer's X11 screenshot tool): the frame a windowed run
+# writes at the time cap, and the window itself, equal the headless frame of the same program.
+if(TARGET x11_window_shot)
+  add_test(NAME "bgi: a program in a real window under Xvfb shows and writes its headless frame"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bgi/xvfb_window_test.sh
+                   $<TARGET_FILE:bgi_window_program> $<TARGET_FILE:x11_window_shot>
+                   ${CMAKE_CURRENT_BINARY_DIR}/bgi_xvfb_window_test)
+  set_tests_properties("bgi: a program in a real window under Xvfb shows and writes its headless frame"
+                       PROPERTIES LABELS bgi SKIP_RETURN_CODE 77 TIMEOUT 120)
+else()
+  message(STATUS "Xlib or the viewer not built: the BGI real-window test is left out")
+endif()
 
 # The named-segment animation in docs/bgi.md is compiled, run headless, and shown as it is.
 add_executable(doc_example_bgi ${PROJECT_SOURCE_DIR}/docs/examples/bgi_segments_example.c)
