@@ -137,7 +137,7 @@ catch_discover_tests(bgi_tests TEST_PREFIX "bgi_tests: "
 # of the scripted keys end a program that would run forever, with its last frame written; with
 # no display and not headless a program says to set DFBGI_HEADLESS and exits with status 3.
 enable_language(C)
-foreach(program override_program forever_program window_program)
+foreach(program override_program forever_program window_program mouse_handler_program)
   add_executable(bgi_${program} bgi/link/${program}.c)
   target_link_libraries(bgi_${program} PRIVATE df::bgi)
   set_target_properties(bgi_${program} PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
@@ -176,6 +176,13 @@ set_tests_properties("bgi: getch with no scripted key left ends the run with its
              PASS_REGULAR_EXPRESSION "no scripted key is left")
 set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
+add_test(NAME "bgi: registermousehandler's handler sees the scripted clicks, one a delay, from C"
+         COMMAND sh -c "rm -f bgi_mouse_handler.bmp && DFBGI_MOUSE='10,20,1;30,40,2;50,60,1;70,80,1' \"$0\" && test -s bgi_mouse_handler.bmp"
+                 $<TARGET_FILE:bgi_mouse_handler_program>)
+set_tests_properties("bgi: registermousehandler's handler sees the scripted clicks, one a delay, from C"
+  PROPERTIES LABELS bgi
+  ENVIRONMENT "DFBGI_HEADLESS=1"
+  PASS_REGULAR_EXPRESSION "click 1 at 10,20 after 1 loops\nclick 2 at 50,60 after 3 loops\nclick 3 at 70,80 after 4 loops\nsaved, graphresult 0")
 set_tests_properties("bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
   PROPERTIES LABELS bgi PASS_REGULAR_EXPRESSION "DFBGI_HEADLESS=1")
 

@@ -6,6 +6,7 @@
 
 /* glibc's stdlib.h declares long random(void); Borland's is int random(int). It is included
  * first so that the macro below can rename Borland's (see random further down). */
+#include <limits.h>
 #include <stdlib.h>
 
 #include <dfbgi/runtime.h>
@@ -462,7 +463,46 @@ void getmouseclick(int kind, int* x, int* y);
 void setmousequeuestatus(int kind, int status);
 int mousex(void);
 int mousey(void);
+/* The handler is called with the event's position for every event of that kind (a null
+ * handler unregisters), whether or not the kind is queued (setmousequeuestatus). */
 void registermousehandler(int kind, void (*handler)(int x, int y));
+
+/* Refreshing off: drawing shows only at refreshallbgi / refreshbgi (and closegraph); delay,
+ * kbhit, getch and the steady refresh no longer present. refreshbgi presents the whole page. */
+void setrefreshingbgi(int value);
+int getrefreshingbgi(void);
+void refreshallbgi(void);
+void refreshbgi(int left, int top, int right, int bottom);
+/* The program's window keeps its size here: isresizeevent is always 0. */
+int isresizeevent(void);
+void clearresizeevent(void);
+
+/* Image files. writeimagefile saves the rectangle (viewport-relative, INT_MAX: to the screen's
+ * edge) of the active page (active != 0) or the visual page as a 24-bit BMP file, or a PNG
+ * file when the name ends in .png. readimagefile draws a BMP (1, 4, 8, 24, 32 bits,
+ * uncompressed) or PNG file scaled into the rectangle (INT_MAX: at the image's own size),
+ * clipped like putimage; a pixel showing exactly a palette colour becomes that colour index.
+ * printimage prints nothing (there is no printer; it says so once on stderr). The window
+ * handle of WinBGIm is a void* and ignored. */
+#ifdef __cplusplus
+void showerrorbox(const char* message = 0);
+void writeimagefile(const char* filename = 0, int left = 0, int top = 0, int right = INT_MAX,
+                    int bottom = INT_MAX, int active = 1, void* hwnd = 0);
+void readimagefile(const char* filename = 0, int left = 0, int top = 0, int right = INT_MAX,
+                   int bottom = INT_MAX);
+void printimage(const char* title = 0, double width_inches = 7, double border_left_inches = 0.75,
+                double border_top_inches = 0.75, int left = 0, int top = 0, int right = INT_MAX,
+                int bottom = INT_MAX, int active = 1, void* hwnd = 0);
+#else
+/* WinBGIm's message box: the message on stderr. */
+void showerrorbox(const char* message);
+void writeimagefile(const char* filename, int left, int top, int right, int bottom, int active,
+                    void* hwnd);
+void readimagefile(const char* filename, int left, int top, int right, int bottom);
+void printimage(const char* title, double width_inches, double border_left_inches,
+                double border_top_inches, int left, int top, int right, int bottom, int active,
+                void* hwnd);
+#endif
 
 #ifdef __cplusplus
 } /* extern "C" */
@@ -476,6 +516,9 @@ inline void getmouseclick(int kind, int& x, int& y) {
 extern std::ostringstream bgiout;
 void outstream(void);
 void outstreamxy(int x, int y);
+/* The same with another stream than bgiout (WinBGIm's optional argument). */
+void outstream(std::ostringstream& out);
+void outstreamxy(int x, int y, std::ostringstream& out);
 #endif
 
 #endif /* DFBGI_GRAPHICS_H */

@@ -180,7 +180,7 @@ DFBGI_WEAK int ismouseclick(int kind) {
     s.pump();
     if (s.headless() && kind != wm_mousemove) {
         // A headless run's clock moves on while a program polls for a click.
-        s.present();
+        s.present_automatically();
     }
     return s.input.has_event(kind) ? 1 : 0;
 }
@@ -191,7 +191,9 @@ DFBGI_WEAK void clearmouseclick(int kind) {
 DFBGI_WEAK void getmouseclick(int kind, int* x, int* y) {
     dfbgi_getmouseclick(kind, x, y);
 }
-DFBGI_WEAK void setmousequeuestatus(int, int) {}
+DFBGI_WEAK void setmousequeuestatus(int kind, int status) {
+    state().input.set_queued(kind, status != 0);
+}
 DFBGI_WEAK int mousex(void) {
     state().pump();
     return state().pointer.x;
@@ -201,6 +203,12 @@ DFBGI_WEAK int mousey(void) {
     return state().pointer.y;
 }
 
-// Handlers are called for the window's events as they arrive; a headless run has no live
-// events (scripted clicks are read with getmouseclick), so they are never called there.
-DFBGI_WEAK void registermousehandler(int, void (*)(int, int)) {}
+// Handlers are called for the window's events when the library next looks at its events
+// (every drawing call's steady refresh, delay, kbhit, getch, the mouse calls); in a headless run
+// the scripted clicks reach them one click a call. A null handler unregisters.
+DFBGI_WEAK void registermousehandler(int kind, void (*handler)(int x, int y)) {
+    const int index = df::bgi::mouse_kind_index(kind);
+    if (index >= 0) {
+        state().mouse_handlers[static_cast<std::size_t>(index)] = handler;
+    }
+}

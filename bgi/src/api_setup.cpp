@@ -358,3 +358,24 @@ DFBGI_WEAK int getmaxwidth(void) {
 DFBGI_WEAK int getmaxheight(void) {
     return 1080;
 }
+
+// ---- WinBGIm: refreshing, resizing, the error box ---------------------------------------------
+DFBGI_WEAK void setrefreshingbgi(int value) {
+    state().refreshing = value != 0;
+}
+DFBGI_WEAK int getrefreshingbgi(void) {
+    return state().refreshing ? 1 : 0;
+}
+DFBGI_WEAK void refreshallbgi(void) {
+    state().present();
+}
+DFBGI_WEAK void refreshbgi(int, int, int, int) {
+    state().present();
+}
+DFBGI_WEAK int isresizeevent(void) {
+    return 0;
+}
+DFBGI_WEAK void clearresizeevent(void) {}
+DFBGI_WEAK void showerrorbox(const char* message) {
+    std::fprintf(stderr, "dfbgi: %s\n", message != nullptr ? message : "error");
+}

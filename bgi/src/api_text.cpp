@@ -110,9 +110,9 @@ DFBGI_WEAK void outtext(const char* textstring) {
 
 std::ostringstream bgiout;
 
-void outstream(void) {
-    const std::string text = bgiout.str();
-    bgiout.str("");
+void outstream(std::ostringstream& out) {
+    const std::string text = out.str();
+    out.str("");
     State& s = state();
     draw_text(s.cp_x, s.cp_y, text.c_str());
     if (s.direction == HORIZ_DIR && s.justify_horizontal == LEFT_TEXT) {
@@ -120,8 +120,16 @@ void outstream(void) {
     }
 }
 
-void outstreamxy(int x, int y) {
-    const std::string text = bgiout.str();
-    bgiout.str("");
+void outstreamxy(int x, int y, std::ostringstream& out) {
+    const std::string text = out.str();
+    out.str("");
     draw_text(x, y, text.c_str());
+}
+
+void outstream(void) {
+    outstream(bgiout);
+}
+
+void outstreamxy(int x, int y) {
+    outstreamxy(x, y, bgiout);
 }

@@ -195,22 +195,64 @@ std::optional<int> InputQueue::pop_key(std::uint64_t now_ms) {
     return code;
 }
 
+int mouse_kind_index(int kind) {
+    return kind >= wm_mousemove && kind <= wm_mousemove + 9 ? kind - wm_mousemove : -1;
+}
+
 void InputQueue::push_click(const Click& click) {
     const auto [down, up] = kinds_of(click.button);
-    events_.push_back({down, click.x, click.y});
+    add_event({down, click.x, click.y});
     if (up != down) {
-        events_.push_back({up, click.x, click.y});
+        add_event({up, click.x, click.y});
     }
 }
 
 void InputQueue::push_mouse_event(const MouseEvent& event) {
-    // Moves are kept only as the latest one, so a queue nobody reads cannot grow.
+    add_event(event);
+}
+
+void InputQueue::add_event(const MouseEvent& event) {
+    // Moves are kept only as the latest one, and the queues are bounded, so that queues nobody
+    // reads cannot grow.
+    constexpr std::size_t limit = 4096;
     if (event.kind == wm_mousemove) {
         clear_events(wm_mousemove);
+        if (!unhandled_.empty() && unhandled_.back().kind == wm_mousemove) {
+            unhandled_.pop_back();
+        }
     }
-    if (events_.size() < 4096) {
+    if (queued(event.kind) && events_.size() < limit) {
         events_.push_back(event);
     }
+    if (unhandled_.size() < limit) {
+        unhandled_.push_back(event);
+    }
+}
+
+void InputQueue::set_queued(int kind, bool queued) {
+    const int index = mouse_kind_index(kind);
+    if (index < 0) {
+        return;
+    }
+    const unsigned bit = 1u << static_cast<unsigned>(index);
+    not_queued_ = queued ? not_queued_ & ~bit : not_queued_ | bit;
+    if (!queued) {
+        clear_events(kind);
+    }
+}
+
+bool InputQueue::queued(int kind) const {
+    const int index = mouse_kind_index(kind);
+    return index < 0 || (not_queued_ & (1u << static_cast<unsigned>(index))) == 0;
+}
+
+std::optional<MouseEvent> InputQueue::pop_unhandled() {
+    if (unhandled_.empty()) {
+        return std::nullopt;
+    }
+    const MouseEvent event = unhandled_.front();
+    unhandled_.pop_front();
+    return event;
 }
 
 bool InputQueue::has_event(int kind) const {

@@ -68,9 +68,26 @@ public:
     std::optional<Click> pop_click();
     bool clicks_empty() const;
 
+    // WinBGIm's setmousequeuestatus: events of a kind that is not queued are left out of the
+    // queue (and those already in it are removed), but still reach the handlers.
+    void set_queued(int kind, bool queued);
+    bool queued(int kind) const;
+    // Every event also waits here for the registered mouse handlers, oldest first.
+    std::optional<MouseEvent> pop_unhandled();
+    bool unhandled_empty() const { return unhandled_.empty(); }
+    void clear_unhandled() { unhandled_.clear(); }
+
 private:
+    void add_event(const MouseEvent& event);
+
     std::deque<Key> keys_;
     std::deque<MouseEvent> events_;
+    std::deque<MouseEvent> unhandled_;
+    unsigned not_queued_ = 0; // bit (kind - WM_MOUSEMOVE)
 };
+
+// The handler index of a WinBGIm mouse event kind (WM_MOUSEMOVE … WM_MBUTTONDBLCLK: 0 … 9),
+// or -1.
+int mouse_kind_index(int kind);
 
 } // namespace df::bgi

@@ -244,6 +244,7 @@ void State::open(int new_driver, int new_mode, int new_width, int new_height,
         dac[static_cast<std::size_t>(i)] = ega_rgb(i);
     }
     background_rgb.reset();
+    refreshing = true;
     defaults();
     if (!settings_.headless) {
         std::string why;
@@ -712,7 +713,12 @@ void State::present_if_due() {
         return;
     }
     if (steady_ns() - last_present_ns_ >= refresh_ns) {
-        present();
+        if (refreshing) {
+            present();
+        } else {
+            pump(); // the events still arrive (and reach the handlers)
+            last_present_ns_ = steady_ns();
+        }
     }
 }
 
@@ -759,17 +765,50 @@ void State::pump() {
     if (window_ && !window_->poll(input, pointer)) {
         end_run(0, ""); // the window was closed: WinBGIm ends the program
     }
+    call_mouse_handlers();
+}
+
+void State::call_mouse_handlers() {
+    if (calling_handlers_ || input.unhandled_empty()) {
+        return;
+    }
+    const bool any = std::any_of(mouse_handlers.begin(), mouse_handlers.end(),
+                                 [](MouseHandler h) { return h != nullptr; });
+    if (!any) {
+        // A window's event finds no handler and is gone; a script's clicks wait for one.
+        if (!headless()) {
+            input.clear_unhandled();
+        }
+        return;
+    }
+    calling_handlers_ = true; // a handler that calls delay or getch must not re-enter
+    while (const auto event = input.pop_unhandled()) {
+        const int index = mouse_kind_index(event->kind);
+        pointer.x = event->x;
+        pointer.y = event->y;
+        if (index >= 0 && mouse_handlers[static_cast<std::size_t>(index)] != nullptr) {
+            mouse_handlers[static_cast<std::size_t>(index)](event->x, event->y);
+        }
+        // A headless run hands over one scripted click (button-down and button-up) a call, so
+        // that the program's loop runs between clicks as it would between a user's.
+        const bool button_down =
+            event->kind == 0x0201 || event->kind == 0x0204 || event->kind == 0x0207;
+        if (headless() && !button_down) {
+            break;
+        }
+    }
+    calling_handlers_ = false;
 }
 
 void State::delay(unsigned ms) {
-    present();
+    present_automatically();
     advance_ms(ms);
 }
 
 int State::kbhit() {
     pump();
     if (headless()) {
-        present();
+        present_automatically();
     } else {
         present_if_due();
     }
@@ -783,7 +822,7 @@ int State::kbhit() {
 }
 
 int State::getch() {
-    present();
+    present_automatically();
     while (true) {
         pump();
         if (const auto key = input.pop_key(now_ms())) {
@@ -817,6 +856,13 @@ void State::end_run(int status, const std::string& notice) {
     }
     window_.reset();
     std::exit(status);
+}
+
+Framebuffer State::displayed_page(int p) {
+    flush();
+    Framebuffer out;
+    display(pages_[static_cast<std::size_t>(p == 1 ? 1 : 0)], out);
+    return out;
 }
 
 void State::write_output() {

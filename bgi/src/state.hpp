@@ -160,6 +160,19 @@ public:
 
     // ---- presenting, time, input ---------------------------------------------------------------
     void present();
+    // The presents of delay, kbhit, getch, ismouseclick and the steady refresh: none while
+    // refreshing is off (WinBGIm's setrefreshingbgi(false); refreshallbgi presents).
+    void present_automatically() {
+        if (refreshing) {
+            present();
+        }
+    }
+    bool refreshing = true;
+    std::uint64_t frames_presented() const { return frames_; }
+    // WinBGIm's registermousehandler: a handler per event kind (WM_MOUSEMOVE … WM_MBUTTONDBLCLK),
+    // called from pump() with the event's position.
+    using MouseHandler = void (*)(int, int);
+    std::array<MouseHandler, 10> mouse_handlers{};
     void present_if_due(); // the steady refresh between presents
     void after_draw() {
         if ((++draw_calls_ & 1023u) == 0) {
@@ -183,6 +196,9 @@ public:
 
     DisplayFile file;
 
+    // What page p looks like (its logical colours through the palette), flushed first.
+    Framebuffer displayed_page(int p);
+
     void apply_attributes(DisplayFile& target, Attributes attributes) const;
     std::array<std::uint32_t, 16> display_colors() const;
 
@@ -190,6 +206,7 @@ private:
     void read_settings();
     bool has_named_segments() const;
     void display(const Framebuffer& logical, Framebuffer& out) const;
+    void call_mouse_handlers();
 
     bool open_ = false;
     bool settings_read_ = false;
@@ -213,6 +230,7 @@ private:
     bool mouse_pressed_shown_ = false;
     std::optional<Click> mouse_click_;
     bool output_written_ = false;
+    bool calling_handlers_ = false;
 };
 
 // The one state of the process (never destroyed, so that exit handlers may use it).
