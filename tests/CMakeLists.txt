@@ -137,7 +137,8 @@ catch_discover_tests(bgi_tests TEST_PREFIX "bgi_tests: "
 # of the scripted keys end a program that would run forever, with its last frame written; with
 # no display and not headless a program says to set DFBGI_HEADLESS and exits with status 3.
 enable_language(C)
-foreach(program override_program forever_program window_program mouse_handler_program)
+foreach(program override_program forever_program window_program mouse_handler_program
+                every_function)
   add_executable(bgi_${program} bgi/link/${program}.c)
   target_link_libraries(bgi_${program} PRIVATE df::bgi)
   set_target_properties(bgi_${program} PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
@@ -176,6 +177,14 @@ set_tests_properties("bgi: getch with no scripted key left ends the run with its
              PASS_REGULAR_EXPRESSION "no scripted key is left")
 set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
+add_executable(bgi_every_function_cpp bgi/link/every_function_cpp.cpp)
+target_link_libraries(bgi_every_function_cpp PRIVATE df::bgi)
+foreach(program every_function every_function_cpp)
+  add_test(NAME "bgi: every graphics.h function links and runs (${program})"
+           COMMAND bgi_${program})
+  set_tests_properties("bgi: every graphics.h function links and runs (${program})" PROPERTIES
+    LABELS bgi ENVIRONMENT "DFBGI_HEADLESS=1" PASS_REGULAR_EXPRESSION "every function ran")
+endforeach()
 add_test(NAME "bgi: registermousehandler's handler sees the scripted clicks, one a delay, from C"
          COMMAND sh -c "rm -f bgi_mouse_handler.bmp && DFBGI_MOUSE='10,20,1;30,40,2;50,60,1;70,80,1' \"$0\" && test -s bgi_mouse_handler.bmp"
                  $<TARGET_FILE:bgi_mouse_handler_program>)
