@@ -91,6 +91,9 @@ public:
         SDL_DestroyRenderer(renderer_);
         SDL_DestroyWindow(window_);
         SDL_QuitSubSystem(SDL_INIT_VIDEO);
+        // The library is a BGI program's one SDL user; SDL_Quit also closes SDL's D-Bus
+        // connection, which SDL_QuitSubSystem leaves open.
+        SDL_Quit();
     }
 
     void show(const Framebuffer& picture) override {

@@ -21,6 +21,10 @@ export program shot work
 # 24-bit screen: xvfb-run's default is 8-bit, which would quantise the colours.
 xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   set -euo pipefail
+  # No leak check for the windowed run under ASan: SDL 2.26 leaves the allocations of libdbus
+  # (the D-Bus connection of its text input) at exit, and they are not ours to free. The
+  # headless run below, and every other BGI test, keep the leak check.
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
   env -u DFBGI_HEADLESS -u DFBGI_KEYS DFBGI_MAX_MS=4000 DFBGI_OUTPUT="$work/window_output.png" \
     "$program" >"$work/window.out" 2>"$work/window.err" &
   pid=$!
