@@ -88,6 +88,35 @@ DFBGI_WEAK void putimage(int left, int top, const void* bitmap, int op) {
     std::uint16_t w = 0, h = 0;
     std::memcpy(&w, bytes, 2);
     std::memcpy(&h, bytes + 2, 2);
+    const auto put = static_cast<df::bgi::PutOp>(op);
+    if (put == df::bgi::PutOp::Copy && s.receiving_named_segment()) {
+        // Recorded as solid bars, one a run of equal colours in a row, so that a named segment
+        // holds the image (and moves it); the view clips them as it clips putimage.
+        s.record(State::Attributes::Color, [&](df::DisplayFile& f) {
+            for (int row = 0; row < h; ++row) {
+                const unsigned char* pixels =
+                    bytes + header_bytes + 4 * static_cast<std::size_t>(row) * w;
+                int column = 0;
+                while (column < w) {
+                    std::uint32_t v = 0;
+                    std::memcpy(&v, pixels + 4 * static_cast<std::size_t>(column), 4);
+                    int end = column + 1;
+                    for (std::uint32_t next = 0; end < w; ++end) {
+                        std::memcpy(&next, pixels + 4 * static_cast<std::size_t>(end), 4);
+                        if (next != v) {
+                            break;
+                        }
+                    }
+                    const double x = static_cast<double>(left) + column;
+                    const double y = static_cast<double>(top) + row;
+                    f.set_fill(df::FillStyle::Solid, df::Color{v | 0xFF000000u});
+                    f.bar(s.world(x - 0.5, y - 0.5), s.world(left + end - 0.5, y + 0.5));
+                    column = end;
+                }
+            }
+        });
+        return;
+    }
     s.raster_begin();
     // Clipped to the viewport when clipping is on, always to the screen.
     int cx0 = 0, cy0 = 0, cx1 = s.width - 1, cy1 = s.height - 1;
@@ -98,7 +127,6 @@ DFBGI_WEAK void putimage(int left, int top, const void* bitmap, int op) {
         cy1 = s.viewport.bottom;
     }
     const auto colors = s.display_colors();
-    const auto put = static_cast<df::bgi::PutOp>(op);
     df::Framebuffer& page = s.page();
     for (int row = 0; row < h; ++row) {
         const int ay = s.viewport.top + top + row;

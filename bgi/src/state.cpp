@@ -536,6 +536,20 @@ void State::clear_viewport() {
         clear_device();
         return;
     }
+    if (records_raster()) {
+        // A solid bar (not outlined) of the background over the viewport.
+        const Point a{static_cast<double>(viewport.left), static_cast<double>(viewport.top)};
+        const Point b{viewport.right + 1.0, viewport.bottom + 1.0};
+        try {
+            file.set_fill(FillStyle::Solid, Color{logical_index_base});
+            file.bar(a, b);
+        } catch (const df::Error&) {
+            result = -11;
+        }
+        cp_x = cp_y = 0;
+        changed();
+        return;
+    }
     raster_begin();
     Framebuffer& p = page();
     for (int y = std::max(0, viewport.top); y <= std::min(height - 1, viewport.bottom); ++y) {

@@ -144,6 +144,11 @@ public:
     void raster_end();
     void clear_device();
     void clear_viewport();
+    // Raster operations that instructions can express are recorded instead while they matter to
+    // a redraw: clearviewport while named segments exist, putimage COPY_PUT into an open named
+    // segment (not into segment 0, which a program may fill with sprites frame after frame).
+    bool records_raster() const { return receiving_ != unnamed_segment || has_named_segments(); }
+    bool receiving_named_segment() const { return receiving_ != unnamed_segment; }
     void set_active_page(int page);
     void set_visual_page(int page);
     void set_viewport(const Viewport& v);

@@ -239,3 +239,43 @@ TEST_CASE("bgiout and outstreamxy draw what was written to the stream") {
     }
     CHECK(inked);
 }
+
+TEST_CASE("Named segments: putimage COPY_PUT into a segment moves with it; clearviewport stays") {
+    bgi_test::open_graphics();
+    setfillstyle(SOLID_FILL, RED);
+    bar(1, 1, 3, 2);
+    putpixel(2, 1, YELLOW);
+    putpixel(3, 2, COLOR(1, 2, 3));
+    std::vector<unsigned char> image(imagesize(0, 0, 4, 3));
+    getimage(0, 0, 4, 3, image.data());
+    const std::string picture = art(0, 0, 4, 3);
+    cleardevice();
+    setfillstyle(SOLID_FILL, BLUE);
+    bar(0, 20, 30, 22); // the background
+    REQUIRE(dfbgi_create_segment(1) == 0);
+    setviewport(10, 10, 100, 100, 1);
+    putimage(0, 0, image.data(), COPY_PUT);
+    setviewport(0, 0, getmaxx(), getmaxy(), 1);
+    REQUIRE(dfbgi_close_segment() == 0);
+    CHECK(art(10, 10, 14, 13) == picture);
+    REQUIRE(dfbgi_set_segment_translation(1, 5, 0) == 0);
+    CHECK(art(15, 10, 19, 13) == picture);
+    CHECK(art(10, 10, 14, 13) == ".....\n.....\n.....\n.....\n");
+    // Clipped by the viewport as putimage is.
+    REQUIRE(dfbgi_create_segment(2) == 0);
+    setviewport(40, 40, 41, 100, 1);
+    putimage(0, 0, image.data(), COPY_PUT);
+    setviewport(0, 0, getmaxx(), getmaxy(), 1);
+    REQUIRE(dfbgi_close_segment() == 0);
+    CHECK(art(40, 41, 43, 41) == ".4..\n");
+    // clearviewport is recorded too: a redraw keeps the cleared part of the background.
+    setviewport(0, 21, 5, 21, 1);
+    clearviewport();
+    setviewport(0, 0, getmaxx(), getmaxy(), 1);
+    CHECK(art(0, 20, 7, 22) == "11111111\n......11\n11111111\n");
+    REQUIRE(dfbgi_set_segment_translation(1, 6, 0) == 0);
+    CHECK(art(0, 20, 7, 22) == "11111111\n......11\n11111111\n");
+    CHECK(art(16, 10, 20, 13) == picture);
+    REQUIRE(dfbgi_delete_segment(1) == 0);
+    REQUIRE(dfbgi_delete_segment(2) == 0);
+}
