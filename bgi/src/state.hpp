@@ -144,6 +144,11 @@ public:
     void raster_end();
     void clear_device();
     void clear_viewport();
+    // Raster operations that instructions can express are recorded instead while they matter to
+    // a redraw: clearviewport while named segments exist, putimage COPY_PUT into an open named
+    // segment (not into segment 0, which a program may fill with sprites frame after frame).
+    bool records_raster() const { return receiving_ != unnamed_segment || has_named_segments(); }
+    bool receiving_named_segment() const { return receiving_ != unnamed_segment; }
     void set_active_page(int page);
     void set_visual_page(int page);
     void set_viewport(const Viewport& v);
@@ -160,6 +165,19 @@ public:
 
     // ---- presenting, time, input ---------------------------------------------------------------
     void present();
+    // The presents of delay, kbhit, getch, ismouseclick and the steady refresh: none while
+    // refreshing is off (WinBGIm's setrefreshingbgi(false); refreshallbgi presents).
+    void present_automatically() {
+        if (refreshing) {
+            present();
+        }
+    }
+    bool refreshing = true;
+    std::uint64_t frames_presented() const { return frames_; }
+    // WinBGIm's registermousehandler: a handler per event kind (WM_MOUSEMOVE … WM_MBUTTONDBLCLK),
+    // called from pump() with the event's position.
+    using MouseHandler = void (*)(int, int);
+    std::array<MouseHandler, 10> mouse_handlers{};
     void present_if_due(); // the steady refresh between presents
     void after_draw() {
         if ((++draw_calls_ & 1023u) == 0) {
@@ -183,6 +201,9 @@ public:
 
     DisplayFile file;
 
+    // What page p looks like (its logical colours through the palette), flushed first.
+    Framebuffer displayed_page(int p);
+
     void apply_attributes(DisplayFile& target, Attributes attributes) const;
     std::array<std::uint32_t, 16> display_colors() const;
 
@@ -190,6 +211,7 @@ private:
     void read_settings();
     bool has_named_segments() const;
     void display(const Framebuffer& logical, Framebuffer& out) const;
+    void call_mouse_handlers();
 
     bool open_ = false;
     bool settings_read_ = false;
@@ -213,6 +235,7 @@ private:
     bool mouse_pressed_shown_ = false;
     std::optional<Click> mouse_click_;
     bool output_written_ = false;
+    bool calling_handlers_ = false;
 };
 
 // The one state of the process (never destroyed, so that exit handlers may use it).
