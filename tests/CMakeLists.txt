@@ -137,7 +137,8 @@ catch_discover_tests(bgi_tests TEST_PREFIX "bgi_tests: "
 # of the scripted keys end a program that would run forever, with its last frame written; with
 # no display and not headless a program says to set DFBGI_HEADLESS and exits with status 3.
 enable_language(C)
-foreach(program override_program forever_program)
+foreach(program override_program forever_program window_program mouse_handler_program
+                every_function)
   add_executable(bgi_${program} bgi/link/${program}.c)
   target_link_libraries(bgi_${program} PRIVATE df::bgi)
   set_target_properties(bgi_${program} PROPERTIES C_STANDARD 11 C_EXTENSIONS ON)
@@ -176,8 +177,36 @@ set_tests_properties("bgi: getch with no scripted key left ends the run with its
              PASS_REGULAR_EXPRESSION "no scripted key is left")
 set_tests_properties("bgi: DFBGI_FRAMES writes every presented frame"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=5;DFBGI_FRAMES=bgi_frames/frame-%04d.png")
+add_executable(bgi_every_function_cpp bgi/link/every_function_cpp.cpp)
+target_link_libraries(bgi_every_function_cpp PRIVATE df::bgi)
+foreach(program every_function every_function_cpp)
+  add_test(NAME "bgi: every graphics.h function links and runs (${program})"
+           COMMAND bgi_${program})
+  set_tests_properties("bgi: every graphics.h function links and runs (${program})" PROPERTIES
+    LABELS bgi ENVIRONMENT "DFBGI_HEADLESS=1" PASS_REGULAR_EXPRESSION "every function ran")
+endforeach()
+add_test(NAME "bgi: registermousehandler's handler sees the scripted clicks, one a delay, from C"
+         COMMAND sh -c "rm -f bgi_mouse_handler.bmp && DFBGI_MOUSE='10,20,1;30,40,2;50,60,1;70,80,1' \"$0\" && test -s bgi_mouse_handler.bmp"
+                 $<TARGET_FILE:bgi_mouse_handler_program>)
+set_tests_properties("bgi: registermousehandler's handler sees the scripted clicks, one a delay, from C"
+  PROPERTIES LABELS bgi
+  ENVIRONMENT "DFBGI_HEADLESS=1"
+  PASS_REGULAR_EXPRESSION "click 1 at 10,20 after 1 loops\nclick 2 at 50,60 after 3 loops\nclick 3 at 70,80 after 4 loops\nsaved, graphresult 0")
 set_tests_properties("bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
   PROPERTIES LABELS bgi PASS_REGULAR_EXPRESSION "DFBGI_HEADLESS=1")
+
+# The BGI window under Xvfb (with the viewer's X11 screenshot tool): the frame a windowed run
+# writes at the time cap, and the window itself, equal the headless frame of the same program.
+if(TARGET x11_window_shot)
+  add_test(NAME "bgi: a program in a real window under Xvfb shows and writes its headless frame"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bgi/xvfb_window_test.sh
+                   $<TARGET_FILE:bgi_window_program> $<TARGET_FILE:x11_window_shot>
+                   ${CMAKE_CURRENT_BINARY_DIR}/bgi_xvfb_window_test)
+  set_tests_properties("bgi: a program in a real window under Xvfb shows and writes its headless frame"
+                       PROPERTIES LABELS bgi SKIP_RETURN_CODE 77 TIMEOUT 120)
+else()
+  message(STATUS "Xlib or the viewer not built: the BGI real-window test is left out")
+endif()
 
 # The named-segment animation in docs/bgi.md is compiled, run headless, and shown as it is.
 add_executable(doc_example_bgi ${PROJECT_SOURCE_DIR}/docs/examples/bgi_segments_example.c)
