@@ -103,6 +103,39 @@ TEST_CASE("A banded multi-threaded full frame equals the single-threaded render"
     }
 }
 
+TEST_CASE(
+    "Bounds of many changed segments found on several threads give the single-threaded picture") {
+    // Past 64 stale segments the Renderer bounds them on its pool: frame after frame every
+    // segment moves, and the banded picture and every bound must equal the plain ones.
+    std::mt19937_64 rng(57);
+    df::DisplayFile file;
+    for (int s = 1; s <= 150; ++s) {
+        file.create_segment(s);
+        random_contents(file, rng, 160, 120);
+        file.close_segment();
+    }
+    const df::View view = view_of(160, 120);
+    for (const unsigned threads : {2u, 4u}) {
+        df::Renderer renderer(df::RenderOptions{threads, df::Incremental::On});
+        for (int frame = 0; frame < 12; ++frame) {
+            for (int s = 1; s <= 150; ++s) {
+                file.set_transform(
+                    s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360), {80, 60}));
+            }
+            df::Framebuffer expected;
+            df::render(file, view, expected);
+            CAPTURE(threads, frame);
+            REQUIRE(renderer.render_frame(file, view) == expected);
+            df::Framebuffer actual;
+            renderer.render(file, view, actual);
+            REQUIRE(actual == expected);
+            for (int s = 1; s <= 150; s += 7) {
+                CHECK(renderer.bounds(file, view, s) == df::segment_bounds(file, view, s));
+            }
+        }
+    }
+}
+
 TEST_CASE("Incremental redraw after random edits equals a full redraw, frame after frame") {
     std::mt19937_64 rng(20261213);
     int incremental = 0;
@@ -120,8 +153,8 @@ TEST_CASE("Incremental redraw after random edits equals a full redraw, frame aft
             // Now and then another view of the same size for one frame or more (the buffers
             // then hold pictures of different views).
             if (rng() % 8 == 0) {
-                view.background = view.background == df::colors::black ? df::colors::blue
-                                                                        : df::colors::black;
+                view.background =
+                    view.background == df::colors::black ? df::colors::blue : df::colors::black;
             }
             // A few edits (or none): transforms, visibility, priority, highlight, contents,
             // delete, create, rename, segment 0.

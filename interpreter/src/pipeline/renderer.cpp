@@ -17,6 +17,7 @@
 #include <optional>
 #include <thread>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace df {
@@ -212,26 +213,71 @@ struct Renderer::Impl {
     std::optional<View> cache_view;
     RenderStats stats;
 
-    const CacheEntry& entry(const DisplayFile& file, const pipeline::DeviceSpace& space,
-                            const View& view, const Segment& row) {
+    void use_view(const View& view) {
         if (!cache_view || !(*cache_view == view)) {
             cache.clear();
             cache_view = view;
         }
+    }
+
+    static void fill(CacheEntry& e, const DisplayFile& file, const pipeline::DeviceSpace& space,
+                     const View& view, const Segment& row) {
+        const Transform2D to_device = space.window_to_device * row.attributes.transform;
+        const SegmentView segment = file.view(row);
+        e.bounds = pipeline::bounds_of(segment, to_device, space, view.background);
+        if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
+            // The highlight frame lies two pixels outside the bounds.
+            e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
+        }
+        e.raster_operation = pipeline::has_raster_operation(segment);
+        e.revision = row.revision;
+    }
+
+    const CacheEntry& entry(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                            const View& view, const Segment& row) {
+        use_view(view);
         CacheEntry& e = cache[row.name];
         if (e.revision != row.revision) {
-            const Transform2D to_device = space.window_to_device * row.attributes.transform;
-            const SegmentView segment = file.view(row);
-            e.bounds = pipeline::bounds_of(segment, to_device, space, view.background);
-            if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
-                // The highlight frame lies two pixels outside the bounds.
-                e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
-            }
-            e.raster_operation = pipeline::has_raster_operation(segment);
-            e.revision = row.revision;
+            fill(e, file, space, view, row);
         }
         return e;
     }
+
+    // Brings the cache up to date for the visible, non-empty rows, on the pool's threads when
+    // many are stale (an animation that moves every segment): bounding is a walk of each
+    // segment, and done on one thread it was the serial part that kept two threads from
+    // doubling a full frame's speed. The map's nodes are made first, on this thread, so that
+    // the workers only write into distinct entries.
+    void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
+                 std::span<const Segment> rows) {
+        use_view(view);
+        stale.clear();
+        for (const Segment& row : rows) {
+            if (row.attributes.visibility != Visibility::Visible || row.size == 0) {
+                continue;
+            }
+            CacheEntry& e = cache[row.name];
+            if (e.revision != row.revision) {
+                stale.push_back({&row, &e});
+            }
+        }
+        const unsigned threads = pool.threads();
+        if (threads < 2 || stale.size() < 64) {
+            for (const auto& [row, e] : stale) {
+                fill(*e, file, space, view, *row);
+            }
+            return;
+        }
+        const unsigned tasks = threads * 4;
+        pool.run(tasks, [&](unsigned task) {
+            const std::size_t first = stale.size() * task / tasks;
+            const std::size_t last = stale.size() * (task + 1) / tasks;
+            for (std::size_t i = first; i < last; ++i) {
+                fill(*stale[i].second, file, space, view, *stale[i].first);
+            }
+        });
+    }
+    std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
     // A full redraw. In parallel, the frame is cut into bands and each band draws only the
     // segments whose cached bounds meet it (`bounds` runs parallel to `order`); the bands are
@@ -365,6 +411,7 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
         return;
     }
     const auto order = pipeline::drawing_order(file);
+    s.refresh(file, *space, view, file.segments());
     const bool whole = s.bounds_in_order(file, *space, view, order);
     s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
 }
@@ -405,6 +452,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     const auto order = pipeline::drawing_order(file);
     bool whole = false;
     const std::span<const Segment> rows = file.segments();
+    s.refresh(file, *space, view, rows);
     now.segments.reserve(rows.size());
     for (const Segment& row : rows) {
         SegmentState state{row.name, row.revision, DeviceBox{}};
