@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 
 namespace {
 
@@ -96,6 +98,14 @@ DFBGI_WEAK int dfbgi_random(int n) {
 }
 
 void dfbgi_randomize(void) {
+    // Headless runs are for tests and grading, where the same run must draw the same picture:
+    // there the seed comes from the program's clock, which is virtual, not from the real one.
+    const char* headless = std::getenv("DFBGI_HEADLESS");
+    if (headless != nullptr && *headless != '\0' && std::string_view(headless) != "0") {
+        const std::uint64_t now = state().is_open() ? state().now_ms() : 0;
+        random_state = 0x853C49E6748FEA9Bull ^ (now * 0x9E3779B97F4A7C15ull);
+        return;
+    }
     random_state =
         static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
 }

@@ -205,6 +205,26 @@ TEST_CASE("random(n) is in 0 … n-1") {
     CHECK(random(0) == 0);
 }
 
+TEST_CASE("randomize in a headless run seeds from the program clock: the same run draws the same") {
+    // The tests run with DFBGI_HEADLESS=1, as graded programs do.
+    REQUIRE(std::getenv("DFBGI_HEADLESS") != nullptr);
+    bgi_test::open_graphics();
+    const auto draw = [] {
+        std::vector<int> values;
+        for (int i = 0; i < 16; ++i) {
+            values.push_back(random(1000));
+        }
+        return values;
+    };
+    randomize();
+    const std::vector<int> first = draw();
+    randomize(); // the clock has not moved: the same seed
+    CHECK(draw() == first);
+    delay(40); // the virtual clock moves: another seed
+    randomize();
+    CHECK(draw() != first);
+}
+
 TEST_CASE("Named segments: moving a segment redraws the page without redrawing by hand") {
     bgi_test::open_graphics();
     setfillstyle(SOLID_FILL, BLUE);
