@@ -102,27 +102,7 @@ enum graphics_modes {
 #define VGAMAX 3
 
 /* ---- colours ------------------------------------------------------------------------------ */
-#ifndef __COLORS
-#define __COLORS
-enum COLORS {
-    BLACK,
-    BLUE,
-    GREEN,
-    CYAN,
-    RED,
-    MAGENTA,
-    BROWN,
-    LIGHTGRAY,
-    DARKGRAY,
-    LIGHTBLUE,
-    LIGHTGREEN,
-    LIGHTCYAN,
-    LIGHTRED,
-    LIGHTMAGENTA,
-    YELLOW,
-    WHITE
-};
-#endif
+#include <dfbgi/colors.h>
 
 enum CGA_COLORS {
     CGA_LIGHTGREEN = 1,

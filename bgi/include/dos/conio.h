@@ -6,28 +6,8 @@
 extern "C" {
 #endif
 
-/* The 16 text colours have the same values as graphics.h's; either header may come first. */
-#ifndef __COLORS
-#define __COLORS
-enum COLORS {
-    BLACK,
-    BLUE,
-    GREEN,
-    CYAN,
-    RED,
-    MAGENTA,
-    BROWN,
-    LIGHTGRAY,
-    DARKGRAY,
-    LIGHTBLUE,
-    LIGHTGREEN,
-    LIGHTCYAN,
-    LIGHTRED,
-    LIGHTMAGENTA,
-    YELLOW,
-    WHITE
-};
-#endif
+/* The 16 text colours are graphics.h's. */
+#include <dfbgi/colors.h>
 #ifndef BLINK
 #define BLINK 128
 #endif

@@ -8,6 +8,7 @@
 #endif
 
 #include_next <malloc.h>
+
 #include "alloc.h"
 
 #endif
