@@ -285,7 +285,11 @@ struct Renderer::Impl {
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
                    std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
                    PixelView target, bool parallel) {
-        const unsigned bands = parallel ? pool.threads() * bands_per_thread : 1;
+        // One thread draws the frame whole: banding it for the cache was measured slower on
+        // W6 (3.2 ms whole, 3.9 ms in 4 bands, 5.9 ms in 16: a star crossing a band edge is
+        // walked again, and the walk, not the memory, is what a star costs).
+        const unsigned bands =
+            parallel && pool.threads() > 1 ? pool.threads() * bands_per_thread : 1;
         const int height = target.height;
         stats.threads = parallel ? pool.threads() : 1;
         band_orders.resize(bands);
@@ -411,6 +415,11 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
         return;
     }
     const auto order = pipeline::drawing_order(file);
+    if (s.pool.threads() == 1) {
+        // One band needs no bounds: skipping them saves a walk of every changed segment.
+        s.draw_full(file, view, *space, order, {}, target.view(), false);
+        return;
+    }
     s.refresh(file, *space, view, file.segments());
     const bool whole = s.bounds_in_order(file, *space, view, order);
     s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
