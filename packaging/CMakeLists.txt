@@ -3,6 +3,9 @@ include(CMakePackageConfigHelpers)
 set(DF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/displayfile)
 
 install(EXPORT displayfileTargets NAMESPACE df:: DESTINATION ${DF_CMAKE_DIR})
+if(TARGET dfviewer)
+  install(EXPORT displayfileViewerTargets NAMESPACE df:: DESTINATION ${DF_CMAKE_DIR})
+endif()
 configure_package_config_file(displayfileConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/displayfileConfig.cmake INSTALL_DESTINATION ${DF_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/displayfileConfigVersion.cmake

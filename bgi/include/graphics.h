@@ -11,18 +11,7 @@
 
 #include <dfbgi/runtime.h>
 
-#ifndef far
-#define far
-#endif
-#ifndef huge
-#define huge
-#endif
-#ifndef near
-#define near
-#endif
-#ifndef _Cdecl
-#define _Cdecl
-#endif
+#include <dfbgi/keywords.h>
 
 #ifdef __cplusplus
 #include <sstream>

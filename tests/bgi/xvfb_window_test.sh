@@ -6,21 +6,16 @@
 # Skipped (exit 77) only when xvfb-run is missing.
 #   xvfb_window_test.sh PROGRAM X11_WINDOW_SHOT WORK_DIR
 set -euo pipefail
+source "$(dirname "$0")/../support/xvfb.sh"
 program=$1
 shot=$2
 work=$3
 
-if ! command -v xvfb-run >/dev/null 2>&1; then
-  echo "SKIPPED: xvfb-run is not installed (Debian package xvfb, which ./dev test installs)"
-  exit 77
-fi
-
+require_xvfb_run
 rm -rf "$work"
 mkdir -p "$work"
 export program shot work
-# 24-bit screen: xvfb-run's default is 8-bit, which would quantise the colours.
-xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
-  set -euo pipefail
+run_under_xvfb '
   # No leak check for the windowed run under ASan: SDL 2.26 leaves the allocations of libdbus
   # (the D-Bus connection of its text input) at exit, and they are not ours to free. The
   # headless run below, and every other BGI test, keep the leak check.
@@ -28,17 +23,7 @@ xvfb-run -a -s "-screen 0 1024x768x24" bash -c '
   env -u DFBGI_HEADLESS -u DFBGI_KEYS DFBGI_MAX_MS=4000 DFBGI_OUTPUT="$work/window_output.png" \
     "$program" >"$work/window.out" 2>"$work/window.err" &
   pid=$!
-  for _ in $(seq 600); do
-    grep -q "^drawn" "$work/window.out" 2>/dev/null && break
-    kill -0 $pid 2>/dev/null || break
-    sleep 0.1
-  done
-  if ! grep -q "^drawn" "$work/window.out"; then
-    echo "the program did not finish its picture in the window:"
-    cat "$work/window.out" "$work/window.err"
-    kill $pid 2>/dev/null || true
-    exit 1
-  fi
+  wait_for_line "$work/window.out" "^drawn" $pid "$work/window.err"
   sleep 0.5 # the program has presented before it printed; a margin for the X server
   "$shot" --pid $pid "$work/window_shot.png"
   status=0

@@ -33,3 +33,26 @@ if(PKG_CONFIG)
     message(FATAL_ERROR "pkg-config displayfile failed: ${rc} ${flags}")
   endif()
 endif()
+# The viewer component, when the build has the viewer: a consumer animation run headless.
+if(EXISTS ${WORK_DIR}/prefix/lib/cmake/displayfile/displayfileViewerTargets.cmake)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/packaging/viewer_consumer
+                          -B ${WORK_DIR}/viewer_consumer -G Ninja
+                          -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+                          "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}"
+                          "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}"
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "find_package(displayfile COMPONENTS viewer) failed: ${rc}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/viewer_consumer RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "building the viewer consumer failed: ${rc}")
+  endif()
+  execute_process(COMMAND ${WORK_DIR}/viewer_consumer/viewer_consumer --headless --frames 3
+                          -o ${WORK_DIR}/frames RESULT_VARIABLE rc)
+  if(rc OR NOT EXISTS ${WORK_DIR}/frames/frame_0002.png)
+    message(FATAL_ERROR "the viewer consumer did not write its frames: ${rc}")
+  endif()
+else()
+  message(STATUS "no viewer in this build: the viewer component is not checked")
+endif()

@@ -3,24 +3,7 @@
 #ifndef DFBGI_DOS_DOS_H
 #define DFBGI_DOS_DOS_H
 
-#ifndef far
-#define far
-#endif
-#ifndef huge
-#define huge
-#endif
-#ifndef near
-#define near
-#endif
-#ifndef _far
-#define _far
-#endif
-#ifndef __far
-#define __far
-#endif
-#ifndef interrupt
-#define interrupt
-#endif
+#include <dfbgi/keywords.h>
 
 /* The C library declares sleep() and getdate() with other types: they come first, under their
    own names, and ours are reached through the macros below. */

@@ -145,6 +145,15 @@ void button_events(std::vector<Click>& events, int button_number, union REGS& re
     result.x.dx = static_cast<unsigned short>(count > 0 ? last.y : y);
 }
 
+// INT 33h functions 7 and 8: a cursor range from CX to DX, either way round.
+void set_range(int& low, int& high, const union REGS& call) {
+    low = static_cast<short>(call.x.cx);
+    high = static_cast<short>(call.x.dx);
+    if (low > high) {
+        std::swap(low, high);
+    }
+}
+
 void mouse_call(union REGS& result) {
     Mouse& state = mouse();
     switch (result.x.ax) {
@@ -193,18 +202,10 @@ void mouse_call(union REGS& result) {
         button_events(state.unreported_releases, result.x.bx, result);
         break;
     case 7:
-        state.x_low = static_cast<short>(result.x.cx);
-        state.x_high = static_cast<short>(result.x.dx);
-        if (state.x_low > state.x_high) {
-            std::swap(state.x_low, state.x_high);
-        }
+        set_range(state.x_low, state.x_high, result);
         break;
     case 8:
-        state.y_low = static_cast<short>(result.x.cx);
-        state.y_high = static_cast<short>(result.x.dx);
-        if (state.y_low > state.y_high) {
-            std::swap(state.y_low, state.y_high);
-        }
+        set_range(state.y_low, state.y_high, result);
         break;
     default:
         result.x.cflag = 1;
