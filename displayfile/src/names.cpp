@@ -66,19 +66,6 @@ std::optional<Enum> parse_word(const NameTable<Enum, N>& table, std::string_view
     return std::nullopt;
 }
 
-std::optional<unsigned> hex_digit(char c) {
-    if (c >= '0' && c <= '9') {
-        return static_cast<unsigned>(c - '0');
-    }
-    if (c >= 'a' && c <= 'f') {
-        return static_cast<unsigned>(c - 'a' + 10);
-    }
-    if (c >= 'A' && c <= 'F') {
-        return static_cast<unsigned>(c - 'A' + 10);
-    }
-    return std::nullopt;
-}
-
 } // namespace
 
 std::string_view line_style_name(LineStyle style) {
@@ -122,6 +109,19 @@ std::string color_name(Color color) {
     return fmt::format("#{:06x}{:02x}", color.argb & 0xFFFFFFu, color.alpha());
 }
 
+std::optional<unsigned> hex_digit_value(char c) {
+    if (c >= '0' && c <= '9') {
+        return static_cast<unsigned>(c - '0');
+    }
+    if (c >= 'a' && c <= 'f') {
+        return static_cast<unsigned>(c - 'a' + 10);
+    }
+    if (c >= 'A' && c <= 'F') {
+        return static_cast<unsigned>(c - 'A' + 10);
+    }
+    return std::nullopt;
+}
+
 std::optional<Color> parse_color(std::string_view word) {
     if (const auto named = bgi_color(word)) {
         return named;
@@ -134,7 +134,7 @@ std::optional<Color> parse_color(std::string_view word) {
     }
     std::uint32_t value = 0;
     for (char c : word.substr(1)) {
-        const auto d = hex_digit(c);
+        const auto d = hex_digit_value(c);
         if (!d) {
             return std::nullopt;
         }

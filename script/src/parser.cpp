@@ -154,23 +154,10 @@ bool is_blank(char c) {
     return c == ' ' || c == '\t';
 }
 
-std::optional<unsigned> hex_value(char c) {
-    if (c >= '0' && c <= '9') {
-        return static_cast<unsigned>(c - '0');
-    }
-    if (c >= 'a' && c <= 'f') {
-        return static_cast<unsigned>(c - 'a' + 10);
-    }
-    if (c >= 'A' && c <= 'F') {
-        return static_cast<unsigned>(c - 'A' + 10);
-    }
-    return std::nullopt;
-}
-
 // "#rrggbb" or "#rrggbbaa" followed by a blank or the end of the line.
 bool is_color_literal(std::string_view line, std::size_t i) {
     std::size_t n = 0;
-    while (i + 1 + n < line.size() && hex_value(line[i + 1 + n])) {
+    while (i + 1 + n < line.size() && hex_digit_value(line[i + 1 + n])) {
         ++n;
     }
     const std::size_t after = i + 1 + n;
@@ -273,8 +260,10 @@ private:
                 token.text += '\r';
                 break;
             case 'x': {
-                const auto h = i_ + 1 < line_.size() ? hex_value(line_[i_ + 1]) : std::nullopt;
-                const auto l = i_ + 2 < line_.size() ? hex_value(line_[i_ + 2]) : std::nullopt;
+                const auto h =
+                    i_ + 1 < line_.size() ? hex_digit_value(line_[i_ + 1]) : std::nullopt;
+                const auto l =
+                    i_ + 2 < line_.size() ? hex_digit_value(line_[i_ + 2]) : std::nullopt;
                 if (!h || !l) {
                     throw ParseFailure{escape_column,
                                        "expected two hex digits after '\\x' in a string"};
@@ -408,7 +397,7 @@ std::optional<std::uint64_t> parse_hex(std::string_view s, std::size_t max_digit
     }
     std::uint64_t value = 0;
     for (char c : s) {
-        const auto d = hex_value(c);
+        const auto d = hex_digit_value(c);
         if (!d) {
             return std::nullopt;
         }
@@ -566,7 +555,7 @@ public:
 
     Color color() {
         const std::string_view w = word();
-        if (at_end() && comment_word_.size() > 1 && hex_value(comment_word_[1])) {
+        if (at_end() && comment_word_.size() > 1 && hex_digit_value(comment_word_[1])) {
             // "#12345": not a color, so the lexer took it for a comment.
             throw ParseFailure{comment_column_,
                                fmt::format("expected a color, found the comment '{}' (a color "

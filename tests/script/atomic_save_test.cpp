@@ -1,6 +1,7 @@
 // Atomic saving: a failure injected at each step (create, set_mode, write, sync, close, rename)
 // leaves the old file as it was and no temporary behind; success replaces the file, keeps its
 // permissions, and writes through a symbolic link to its target.
+#include "files.hpp"
 #include "script_checks.hpp"
 
 #include <algorithm>
@@ -15,6 +16,9 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+using df::test::read_file;
+using df::test::TemporaryFolder;
 
 enum class Step { None, Create, SetMode, Write, Sync, Close, Rename, SyncDirectory };
 
@@ -73,34 +77,6 @@ private:
     Step failing_;
 };
 
-struct TemporaryFolder {
-    fs::path path;
-    TemporaryFolder() {
-        std::string pattern = (fs::temp_directory_path() / "dfscript-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path = pattern;
-    }
-    ~TemporaryFolder() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    std::vector<std::string> names() const {
-        std::vector<std::string> out;
-        for (const auto& entry : fs::directory_iterator(path)) {
-            out.push_back(entry.path().filename().string());
-        }
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-};
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 void write(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -109,19 +85,19 @@ void write(const fs::path& path, const std::string& text) {
 } // namespace
 
 TEST_CASE("An atomic save replaces the file and leaves no temporary") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     const fs::path target = folder.path / "scene.dfs";
     write(target, "old");
     FailingFileSystem file_system(Step::None);
     df::write_file_atomically(target.string(), "new contents", file_system);
-    CHECK(read(target) == "new contents");
+    CHECK(read_file(target) == "new contents");
     CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
     CHECK(file_system.calls == std::vector<std::string>{"create", "set_mode", "write", "sync",
                                                         "close", "rename", "sync_directory"});
     // A file that did not exist is created, and has no old mode to keep.
     FailingFileSystem fresh_system(Step::None);
     df::write_file_atomically((folder.path / "fresh.dfs").string(), "x", fresh_system);
-    CHECK(read(folder.path / "fresh.dfs") == "x");
+    CHECK(read_file(folder.path / "fresh.dfs") == "x");
     CHECK(std::find(fresh_system.calls.begin(), fresh_system.calls.end(), "set_mode") ==
           fresh_system.calls.end());
 }
@@ -130,13 +106,13 @@ TEST_CASE("A failure at any step before the rename leaves the old file and no te
     for (Step failing :
          {Step::Create, Step::SetMode, Step::Write, Step::Sync, Step::Close, Step::Rename}) {
         CAPTURE(static_cast<int>(failing));
-        TemporaryFolder folder;
+        TemporaryFolder folder("dfscript");
         const fs::path target = folder.path / "scene.dfs";
         write(target, "old contents");
         FailingFileSystem file_system(failing);
         CHECK_THROWS_AS(df::write_file_atomically(target.string(), "new", file_system),
                         std::system_error);
-        CHECK(read(target) == "old contents");
+        CHECK(read_file(target) == "old contents");
         CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
         if (failing != Step::Create) {
             CHECK(file_system.calls.back() == "remove");
@@ -145,18 +121,18 @@ TEST_CASE("A failure at any step before the rename leaves the old file and no te
 }
 
 TEST_CASE("A failed sync of the folder is reported with the new file in place") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     const fs::path target = folder.path / "scene.dfs";
     write(target, "old");
     FailingFileSystem file_system(Step::SyncDirectory);
     CHECK_THROWS_AS(df::write_file_atomically(target.string(), "new", file_system),
                     std::system_error);
-    CHECK(read(target) == "new");
+    CHECK(read_file(target) == "new");
     CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
 }
 
 TEST_CASE("save_scene_file writes a script that loads back the same display file") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     const fs::path target = folder.path / "saved.dfs";
     const df::Scene scene = df_test::load_body("size 64 48\ncreate 2\ncircle 10 10 4\nclose\n");
     df::save_scene_file(target.string(), scene.file, scene.view);
@@ -183,19 +159,19 @@ unsigned mode_of(const fs::path& path) {
 TEST_CASE("An atomic save keeps the permissions of the file it replaces") {
     for (const unsigned mode : {0600u, 0640u, 0755u, 0444u}) {
         CAPTURE(mode);
-        TemporaryFolder folder;
+        TemporaryFolder folder("dfscript");
         const fs::path target = folder.path / "scene.dfs";
         write(target, "old");
         REQUIRE(::chmod(target.c_str(), static_cast<mode_t>(mode)) == 0);
         df::write_file_atomically(target.string(), "new");
-        CHECK(read(target) == "new");
+        CHECK(read_file(target) == "new");
         CHECK(mode_of(target) == mode);
         CHECK(folder.names() == std::vector<std::string>{"scene.dfs"});
     }
 }
 
 TEST_CASE("An atomic save gives a new file the permissions of the umask") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     const mode_t mask = ::umask(022);
     df::write_file_atomically((folder.path / "new.dfs").string(), "x");
     ::umask(mask);
@@ -203,7 +179,7 @@ TEST_CASE("An atomic save gives a new file the permissions of the umask") {
 }
 
 TEST_CASE("An atomic save through a symbolic link replaces its target and keeps the link") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     fs::create_directory(folder.path / "real");
     const fs::path target = folder.path / "real" / "scene.dfs";
     write(target, "old");
@@ -215,13 +191,13 @@ TEST_CASE("An atomic save through a symbolic link replaces its target and keeps 
     df::write_file_atomically((folder.path / "link.dfs").string(), "new");
     CHECK(fs::is_symlink(folder.path / "link.dfs"));
     CHECK(fs::read_symlink(folder.path / "link.dfs") == "real/scene.dfs");
-    CHECK(read(target) == "new");
+    CHECK(read_file(target) == "new");
     CHECK(mode_of(target) == 0640u);
 
     df::write_file_atomically((folder.path / "link2.dfs").string(), "newer");
     CHECK(fs::is_symlink(folder.path / "link2.dfs"));
     CHECK(fs::is_symlink(folder.path / "link.dfs"));
-    CHECK(read(target) == "newer");
+    CHECK(read_file(target) == "newer");
     CHECK(mode_of(target) == 0640u);
     // the temporaries were made next to the target, and are gone
     CHECK(folder.names() == std::vector<std::string>{"link.dfs", "link2.dfs", "real"});
@@ -229,15 +205,15 @@ TEST_CASE("An atomic save through a symbolic link replaces its target and keeps 
 }
 
 TEST_CASE("An atomic save through a dangling symbolic link creates its target") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     fs::create_symlink("missing.dfs", folder.path / "link.dfs");
     df::write_file_atomically((folder.path / "link.dfs").string(), "x");
     CHECK(fs::is_symlink(folder.path / "link.dfs"));
-    CHECK(read(folder.path / "missing.dfs") == "x");
+    CHECK(read_file(folder.path / "missing.dfs") == "x");
 }
 
 TEST_CASE("An atomic save through a loop of symbolic links fails and changes nothing") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     fs::create_symlink("b.dfs", folder.path / "a.dfs");
     fs::create_symlink("a.dfs", folder.path / "b.dfs");
     CHECK_THROWS_AS(df::write_file_atomically((folder.path / "a.dfs").string(), "x"),
@@ -246,7 +222,7 @@ TEST_CASE("An atomic save through a loop of symbolic links fails and changes not
 }
 
 TEST_CASE("A failure through a symbolic link leaves the target and the link as they were") {
-    TemporaryFolder folder;
+    TemporaryFolder folder("dfscript");
     write(folder.path / "scene.dfs", "old");
     fs::create_symlink("scene.dfs", folder.path / "link.dfs");
     FailingFileSystem file_system(Step::Rename);
@@ -254,6 +230,6 @@ TEST_CASE("A failure through a symbolic link leaves the target and the link as t
         df::write_file_atomically((folder.path / "link.dfs").string(), "new", file_system),
         std::system_error);
     CHECK(fs::is_symlink(folder.path / "link.dfs"));
-    CHECK(read(folder.path / "scene.dfs") == "old");
+    CHECK(read_file(folder.path / "scene.dfs") == "old");
     CHECK(folder.names() == std::vector<std::string>{"link.dfs", "scene.dfs"});
 }

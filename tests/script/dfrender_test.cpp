@@ -2,6 +2,7 @@
 // (0 success, 1 script error, 2 usage error), --check, --table, --list, --save (rendering the
 // saved scene gives the same pixels), frames written with a pattern, --time, --size, stdin;
 // and the PNGs it writes for example scenes compared with tests/golden/dfrender/.
+#include "files.hpp"
 #include "golden.hpp"
 #include "script_checks.hpp"
 
@@ -21,26 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Folder {
-    fs::path path;
-    Folder() {
-        std::string pattern = (fs::temp_directory_path() / "dfrender-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path = pattern;
-    }
-    ~Folder() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-    fs::path operator/(const std::string& name) const { return path / name; }
-};
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using df::test::read_file;
+using df::test::TemporaryFolder;
 
 void write(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
@@ -54,14 +37,14 @@ struct Run {
 };
 
 // Runs dfrender with the arguments (a shell fragment) in the folder.
-Run dfrender(const Folder& folder, const std::string& arguments) {
+Run dfrender(const TemporaryFolder& folder, const std::string& arguments) {
     const std::string command = "cd '" + folder.path.string() + "' && '" DF_DFRENDER "' " +
                                 arguments + " > stdout.txt 2> stderr.txt";
     const int raw = std::system(command.c_str());
     Run run;
     run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read(folder / "stdout.txt");
-    run.err = read(folder / "stderr.txt");
+    run.out = read_file(folder / "stdout.txt");
+    run.err = read_file(folder / "stderr.txt");
     return run;
 }
 
@@ -105,7 +88,7 @@ key 1 1 translate 30 0
 } // namespace
 
 TEST_CASE("dfrender: usage errors exit 2") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "house.dfs", house);
     CHECK(dfrender(folder, "").status == 2);
     CHECK(dfrender(folder, "house.dfs --no-such-option").status == 2);
@@ -123,7 +106,7 @@ TEST_CASE("dfrender: usage errors exit 2") {
 }
 
 TEST_CASE("dfrender: --help shows every option and an example") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const Run help = dfrender(folder, "--help");
     CHECK(help.status == 0);
     for (const char* option :
@@ -135,7 +118,7 @@ TEST_CASE("dfrender: --help shows every option and an example") {
 }
 
 TEST_CASE("dfrender: a script error exits 1 with the diagnostics on stderr") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "bad.dfs", "dfs 1\ncreate 1\npolygn 1 2\nclose\nclose\n");
     const Run check = dfrender(folder, "bad.dfs --check");
     CHECK(check.status == 1);
@@ -149,7 +132,7 @@ TEST_CASE("dfrender: a script error exits 1 with the diagnostics on stderr") {
 }
 
 TEST_CASE("dfrender: --check validates only, also from standard input") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "house.dfs", house);
     const Run check = dfrender(folder, "house.dfs --check");
     CHECK(check.status == 0);
@@ -163,7 +146,7 @@ TEST_CASE("dfrender: --check validates only, also from standard input") {
 }
 
 TEST_CASE("dfrender: --table and --list print the final state's table and listing") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "house.dfs", house);
     const df::Scene scene = df_test::load(house);
     const Run table = dfrender(folder, "house.dfs --table");
@@ -180,7 +163,7 @@ TEST_CASE("dfrender: --table and --list print the final state's table and listin
 }
 
 TEST_CASE("dfrender: -o renders the final state; --size overrides the frame size") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "house.dfs", house);
     REQUIRE(dfrender(folder, "house.dfs -o out/house.png").status == 0);
     const df::Scene scene = df_test::load(house);
@@ -193,7 +176,7 @@ TEST_CASE("dfrender: -o renders the final state; --size overrides the frame size
 }
 
 TEST_CASE("dfrender: --save writes a scene that renders the same picture") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "house.dfs", house);
     REQUIRE(dfrender(folder, "house.dfs --save saved.dfs").status == 0);
     const df::Scene original = df_test::load(house);
@@ -205,11 +188,11 @@ TEST_CASE("dfrender: --save writes a scene that renders the same picture") {
     CHECK(df::read_png((folder / "a.png").string()) == df::read_png((folder / "b.png").string()));
     // From standard input too.
     REQUIRE(dfrender(folder, "- --save piped.dfs < house.dfs").status == 0);
-    CHECK(read(folder / "piped.dfs") == read(folder / "saved.dfs"));
+    CHECK(read_file(folder / "piped.dfs") == read_file(folder / "saved.dfs"));
 }
 
 TEST_CASE("dfrender: a pattern writes every frame of a keyframed scene; --time one of them") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "moving.dfs", moving);
     const df::Scene scene = df_test::load(moving);
     REQUIRE(scene.frame_count() == 5);
@@ -234,7 +217,7 @@ TEST_CASE("dfrender: a pattern writes every frame of a keyframed scene; --time o
 }
 
 TEST_CASE("dfrender: a frame sequence writes one file per frame command") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     write(folder / "frames.dfs", "dfs 1\nsize 8 8\npoint 1 1\nframe\nnewframe\npoint 5 5\n"
                                  "frame\nframe\n");
     REQUIRE(dfrender(folder, "frames.dfs -o 'f%d.png' --quiet").status == 0);
@@ -263,7 +246,7 @@ void check_png_golden(const fs::path& png, const std::string& name) {
 } // namespace
 
 TEST_CASE("dfrender golden: a static scene, also read from standard input") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const fs::path scene = source_dir / "examples/scenes/transformations.dfs";
     REQUIRE(dfrender(folder, quoted(scene) + " -o static.png").status == 0);
     check_png_golden(folder / "static.png", "transformations");
@@ -272,14 +255,14 @@ TEST_CASE("dfrender golden: a static scene, also read from standard input") {
 }
 
 TEST_CASE("dfrender golden: --time renders a keyframed scene at that time") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const fs::path scene = source_dir / "examples/scenes/rotating_wheel.dfs";
     REQUIRE(dfrender(folder, quoted(scene) + " --time 1.5 -o wheel.png").status == 0);
     check_png_golden(folder / "wheel.png", "rotating_wheel-t1.5");
 }
 
 TEST_CASE("dfrender golden: a pattern writes each frame of a frame sequence") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const fs::path scene = source_dir / "tests/script/scenes/frame_sequence.dfs";
     REQUIRE(dfrender(folder, quoted(scene) + " -o 'out/frame-%04d.png'").status == 0);
     for (int i = 0; i < 3; ++i) {
@@ -291,14 +274,14 @@ TEST_CASE("dfrender golden: a pattern writes each frame of a frame sequence") {
 }
 
 TEST_CASE("dfrender golden: --size maps the window onto a frame of the new size") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const fs::path scene = source_dir / "examples/scenes/lines_quadrants.dfs";
     REQUIRE(dfrender(folder, quoted(scene) + " --size 400x300 -o small.png").status == 0);
     check_png_golden(folder / "small.png", "lines_quadrants-400x300");
 }
 
 TEST_CASE("dfrender golden: a scene saved with --save renders as the original, keyframes too") {
-    Folder folder;
+    TemporaryFolder folder("dfrender");
     const fs::path scene = source_dir / "examples/scenes/sunrise_sunset.dfs";
     REQUIRE(
         dfrender(folder, quoted(scene) + " --save saved.dfs --time 8.5 -o original.png").status ==

@@ -1,5 +1,6 @@
 // The example scenes: every examples/scenes/*.dfs loads without error, and the generated ones are
 // exactly what their generators write now.
+#include "files.hpp"
 #include "script_checks.hpp"
 
 #include <cstdio>
@@ -11,12 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using df::test::read_file;
 
 std::string output_of(const std::string& command) {
     std::string out;
@@ -69,7 +65,7 @@ TEST_CASE("The generated examples are what their generators write") {
         REQUIRE(fs::exists(generator));
         INFO("regenerate with: " << generator.string() << " > " << (scenes / name).string()
                                  << ".dfs");
-        CHECK(output_of(generator.string()) == read(scenes / (std::string(name) + ".dfs")));
+        CHECK(output_of(generator.string()) == read_file(scenes / (std::string(name) + ".dfs")));
     }
 }
 
@@ -88,7 +84,7 @@ TEST_CASE("The Koch snowflake has 768 edges and the Hilbert curve 1024 points") 
 
 TEST_CASE("Every whole script in the docs loads; the tutorial's broken one fails as it says") {
     for (const char* page : {"docs/dfs.md", "docs/tutorial.md"}) {
-        const std::string text = read(fs::path(DF_SOURCE_DIR) / page);
+        const std::string text = read_file(fs::path(DF_SOURCE_DIR) / page);
         int scripts = 0;
         for (std::size_t at = text.find("```dfs\n"); at != std::string::npos;
              at = text.find("```dfs\n", at + 1)) {

@@ -1,6 +1,7 @@
 // The committed gallery is up to date: docs/make_gallery.sh, run into a scratch folder with the
 // built dfrender and dfstrip, gives exactly the committed docs/gallery.md, docs/dfs.md and the
 // pixels of every PNG of docs/images/gallery/ and docs/images/dfs/.
+#include "files.hpp"
 #include "script_checks.hpp"
 
 #include <df/png.hpp>
@@ -17,14 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path source_dir = DF_SOURCE_DIR;
+using df::test::read_file;
 
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+const fs::path source_dir = DF_SOURCE_DIR;
 
 std::set<std::string> pngs_in(const fs::path& folder) {
     std::set<std::string> names;
@@ -63,8 +59,8 @@ TEST_CASE("The committed gallery is what docs/make_gallery.sh makes now") {
     REQUIRE(WEXITSTATUS(status) == 0);
 
     for (const char* page : {"docs/gallery.md", "docs/dfs.md"}) {
-        const std::string made = read(out / page);
-        const std::string committed = read(source_dir / page);
+        const std::string made = read_file(out / page);
+        const std::string committed = read_file(source_dir / page);
         if (made != committed) {
             FAIL_CHECK(page << " differs from what the script makes now (first at line "
                             << first_different_line(made, committed) << ")\n"

@@ -30,6 +30,8 @@ std::optional<MarkerType> parse_marker(std::string_view word);
 std::string color_name(Color color);
 // A BGI name, #rrggbb or #rrggbbaa.
 std::optional<Color> parse_color(std::string_view word);
+// The value of a hexadecimal digit (0-9, a-f, A-F), for the readers of #rrggbb and \xHH.
+std::optional<unsigned> hex_digit_value(char c);
 
 // A double as the shortest text that reads back as the same double ("0.1", "1e+300", "-0").
 std::string format_number(double value);
