@@ -153,6 +153,9 @@ add_test(NAME "bgi: the frame cap ends an endless animation"
 add_test(NAME "bgi: getch with no scripted key left ends the run with its last frame written"
          COMMAND sh -c "rm -f bgi_keys_end.png && \"$0\" key && test -s bgi_keys_end.png"
                  $<TARGET_FILE:bgi_forever_program>)
+add_test(NAME "bgi: a busy loop on ismouseclick reaches the time cap on the program clock"
+         COMMAND sh -c "rm -f bgi_click_cap.png && \"$0\" click && test -s bgi_click_cap.png"
+                 $<TARGET_FILE:bgi_forever_program>)
 add_test(NAME "bgi: without a display and not headless a program names DFBGI_HEADLESS and exits 3"
          COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u DFBGI_HEADLESS \"$0\"; test $? -eq 3"
                  $<TARGET_FILE:bgi_forever_program>)
@@ -169,6 +172,10 @@ set_tests_properties(
 set_tests_properties("bgi: the time cap ends an endless animation with its last frame written"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_MS=2000;DFBGI_OUTPUT=bgi_time_cap.png"
              PASS_REGULAR_EXPRESSION "time cap is reached")
+set_tests_properties("bgi: a busy loop on ismouseclick reaches the time cap on the program clock"
+  PROPERTIES LABELS bgi TIMEOUT 60
+             ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_MS=5000;DFBGI_OUTPUT=bgi_click_cap.png"
+             PASS_REGULAR_EXPRESSION "time cap is reached \\(5000 ms of program clock")
 set_tests_properties("bgi: the frame cap ends an endless animation"
   PROPERTIES ENVIRONMENT "DFBGI_HEADLESS=1;DFBGI_MAX_FRAMES=30"
              PASS_REGULAR_EXPRESSION "frame cap is reached")

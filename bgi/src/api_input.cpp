@@ -189,8 +189,12 @@ DFBGI_WEAK int ismouseclick(int kind) {
     State& s = state();
     s.pump();
     if (s.headless() && kind != wm_mousemove) {
-        // A headless run's clock moves on while a program polls for a click.
+        // A headless run's clock moves on while a program polls for a click, as it does for
+        // kbhit, so that a busy loop on ismouseclick reaches the time cap on the program clock.
         s.present_automatically();
+        if (!s.input.has_event(kind)) {
+            s.advance_ms(df::bgi::poll_ms);
+        }
     }
     return s.input.has_event(kind) ? 1 : 0;
 }

@@ -23,7 +23,6 @@ namespace {
 // no named segment exists, so that a program drawing forever stays within bounded memory.
 constexpr std::size_t drop_threshold = std::size_t{1} << 18;
 constexpr std::uint64_t refresh_ns = 25'000'000; // the steady refresh, 40 Hz
-constexpr std::uint64_t kbhit_ms = 10;           // a kbhit that finds no key lets this pass
 constexpr std::uint64_t default_max_frames = 10'000;
 constexpr std::uint64_t default_max_ms = 600'000;
 
@@ -830,7 +829,7 @@ int State::kbhit() {
         return 1;
     }
     if (headless()) {
-        advance_ms(kbhit_ms);
+        advance_ms(poll_ms);
     }
     return input.key_ready(now_ms()) ? 1 : 0;
 }

@@ -21,6 +21,9 @@
 
 namespace df::bgi {
 
+// A kbhit or ismouseclick that finds nothing lets this pass on a headless run's clock.
+inline constexpr std::uint64_t poll_ms = 10;
+
 // ---- colours ----------------------------------------------------------------------------------
 // A page holds logical colours, not what they look like: palette index i is 0xFF00000i, a
 // WinBGIm RGB colour is 0xFFrrggbb (with (0, 0, b < 16) stored as (1, 0, b) so that it cannot be

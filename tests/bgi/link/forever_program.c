@@ -1,5 +1,6 @@
-/* A program that never ends by itself: an animation loop (argument "animate") or a wait for
- * a key (argument "key"). Headless, a cap or the end of the scripted keys ends it. */
+/* A program that never ends by itself: an animation loop (argument "animate"), a wait for a
+ * key (argument "key") or a busy loop polling for a click (argument "click"). Headless, a cap
+ * or the end of the scripted keys ends it. */
 #include <graphics.h>
 #include <string.h>
 
@@ -11,6 +12,14 @@ int main(int argc, char** argv) {
         circle(320, 240, 100);
         while (getch() != 27) {
             circle(320, 240, 50);
+        }
+        closegraph();
+        return 0;
+    }
+    if (argc > 1 && strcmp(argv[1], "click") == 0) {
+        setcolor(LIGHTGREEN);
+        rectangle(100, 100, 540, 380);
+        while (!ismouseclick(WM_LBUTTONDOWN)) {
         }
         closegraph();
         return 0;
