@@ -3,6 +3,7 @@
 #include <df/interpreter.hpp>
 #include <df/png.hpp>
 #include <df/print.hpp>
+#include <df/renderer.hpp>
 #include <df/script.hpp>
 
 #include <CLI/CLI.hpp>
@@ -34,6 +35,7 @@ struct Options {
     bool check = false;
     std::string save;
     bool quiet = false;
+    unsigned threads = 0; // 0: the cores available
     df::ScriptLimits limits;
 };
 
@@ -132,11 +134,9 @@ void make_parent_folder(const std::string& path) {
     }
 }
 
-void render_to(const std::string& path, const df::DisplayFile& file, const df::View& view) {
-    df::Framebuffer framebuffer;
-    df::render(file, view, framebuffer);
+void write_to(const std::string& path, const df::Framebuffer& picture) {
     make_parent_folder(path);
-    df::write_png(path, framebuffer);
+    df::write_png(path, picture);
 }
 
 class Progress {
@@ -218,17 +218,23 @@ int run(const Options& options) {
     if (!pattern) {
         return exit_ok;
     }
+    // The Renderer draws in bands on its threads, and a frame of an animation redraws only
+    // where segments changed since the frame before (the same pixels as df::render).
+    df::Renderer renderer(df::RenderOptions{options.threads, df::Incremental::On});
     if (!pattern->has_number() || options.time || !scene.animated()) {
         const std::size_t index =
             options.time
                 ? static_cast<std::size_t>(std::max(0.0, std::floor(*options.time * scene.fps)))
                 : 0;
-        render_to(pattern->name(index), shown, scene.view);
+        df::Framebuffer picture;
+        renderer.render(shown, scene.view, picture);
+        write_to(pattern->name(index), picture);
         return exit_ok;
     }
     const Progress progress(options.quiet, scene.frame_count());
     scene.for_each_frame([&](const df::FrameView& frame) {
-        render_to(pattern->name(frame.index), frame.file, with_size(frame.view));
+        write_to(pattern->name(frame.index),
+                 renderer.render_frame(frame.file, with_size(frame.view)));
         progress.update(frame.index + 1);
     });
     progress.finish();
@@ -258,6 +264,10 @@ int main(int argc, char** argv) {
                    "write the display file as it stands at the end of the script as a .dfs")
         ->type_name("OUT.dfs");
     app.add_flag("-q,--quiet", options.quiet, "no progress line while writing frames");
+    app.add_option("--threads", options.threads,
+                   "threads that draw each picture (default 0: the cores available)")
+        ->type_name("N")
+        ->check(CLI::Range(0u, 256u));
     // The resource limits (docs/reliability.md), for scenes bigger than the defaults allow.
     df::ScriptLimits& limits = options.limits;
     app.add_option("--max-script-bytes", limits.max_bytes, "largest script read (default 16 MiB)")

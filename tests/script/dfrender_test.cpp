@@ -111,7 +111,7 @@ TEST_CASE("dfrender: --help shows every option and an example") {
     CHECK(help.status == 0);
     for (const char* option :
          {"-o", "--output", "--time", "--size", "--table", "--list", "--check", "--save", "--quiet",
-          "Examples:", "dfrender ball.dfs -o frames/frame-%04d.png"}) {
+          "--threads", "Examples:", "dfrender ball.dfs -o frames/frame-%04d.png"}) {
         CAPTURE(option);
         CHECK(help.out.find(option) != std::string::npos);
     }
@@ -214,6 +214,63 @@ TEST_CASE("dfrender: a pattern writes every frame of a keyframed scene; --time o
     REQUIRE(dfrender(folder, "moving.dfs -o last.png").status == 0);
     CHECK(df::read_png((folder / "last.png").string()) ==
           rendered(scene.final_state(), scene.view));
+}
+
+TEST_CASE("dfrender: every frame of an animation is df::render's picture, on 1 or 2 threads") {
+    // One segment of seven moves: after the first frame the renderer redraws only the damage.
+    const std::string scene_text = R"(dfs 1
+size 120 90
+background darkgray
+fps 4
+create 1
+fill solid lightblue
+bar 5 5 115 20
+close
+create 2
+color yellow
+circle 30 50 15
+close
+create 3
+polygon 60 30 100 30 80 70
+close
+create 4
+color white
+move 0 0
+line 119 89
+close
+create 5
+text 4 80 "abc"
+close
+create 6
+fill hatch lightred
+fillellipse 95 65 18 10
+close
+create 7
+color lightgreen
+fillcircle 10 45 6
+close
+key 7 0 rotate 0 about 10 45 translate 0 0
+key 7 2 rotate 90 about 10 45 translate 90 10
+)";
+    TemporaryFolder folder("dfrender");
+    write(folder / "scene.dfs", scene_text);
+    const df::Scene scene = df_test::load(scene_text);
+    REQUIRE(scene.frame_count() == 9);
+    for (const char* threads : {"1", "2"}) {
+        CAPTURE(threads);
+        const std::string out = std::string("t") + threads;
+        REQUIRE(dfrender(folder, "scene.dfs --threads " + std::string(threads) + " -o '" + out +
+                                     "/f-%d.png'")
+                    .status == 0);
+        for (std::size_t i = 0; i < scene.frame_count(); ++i) {
+            CAPTURE(i);
+            const fs::path png = folder / out / fmt::format("f-{}.png", i);
+            REQUIRE(fs::exists(png));
+            CHECK(df::read_png(png.string()) ==
+                  rendered(scene.state_at(scene.frame_time(i)), scene.view));
+        }
+    }
+    CHECK(dfrender(folder, "scene.dfs --threads x -o f.png").status == 2);
 }
 
 TEST_CASE("dfrender: a frame sequence writes one file per frame command") {
