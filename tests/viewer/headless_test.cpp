@@ -28,6 +28,21 @@ TEST_CASE("Headless frames are the pictures draw() shows for the same frames",
     }
 }
 
+TEST_CASE("The thread count changes no pixel of a frame", "[viewer][headless]") {
+    Controller one(make_demo(), df::RenderOptions{1, df::Incremental::On});
+    Controller two(make_demo(), df::RenderOptions{2, df::Incremental::On});
+    for (std::int64_t k = 0; k < 6; ++k) {
+        CAPTURE(k);
+        one.seek(k);
+        two.seek(k);
+        CHECK(one.draw() == two.draw());
+        if (k == 0) { // the first frame is a full redraw, in bands on the two threads
+            CHECK(two.render_stats().full);
+            CHECK(two.render_stats().threads == 2);
+        }
+    }
+}
+
 TEST_CASE("The demo moves: consecutive frames differ, and it loops after 8 s",
           "[viewer][headless]") {
     Controller c(make_demo());

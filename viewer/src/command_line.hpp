@@ -18,6 +18,7 @@ struct RunFlags {
     std::string output_directory = "frames";
     std::string screenshot_directory = ".";
     bool hold = false;
+    unsigned threads = 0; // 0: the cores available
 
     RunOptions to_options(const std::string& program_name) const;
 };

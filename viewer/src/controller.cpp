@@ -27,8 +27,8 @@ int positive_or(int value, int fallback) {
 
 } // namespace
 
-Controller::Controller(Animation animation)
-    : animation_(std::move(animation)), clock_(animation_.fps) {
+Controller::Controller(Animation animation, RenderOptions render)
+    : animation_(std::move(animation)), renderer_(render), clock_(animation_.fps) {
     View& base = animation_.view;
     base.width = positive_or(base.width, 800);
     base.height = positive_or(base.height, 600);

@@ -39,7 +39,8 @@ std::vector<std::string> write_frames(Controller& controller, std::int64_t frame
 int run(Animation animation, const RunOptions& options) {
     const std::string& name = options.program_name;
     try {
-        Controller controller(std::move(animation));
+        Controller controller(std::move(animation),
+                              RenderOptions{options.threads, Incremental::On});
         controller.set_screenshot_directory(options.screenshot_directory);
         if (options.mode == Mode::Window) {
             return run_window(controller, options);
@@ -73,6 +74,7 @@ RunOptions RunFlags::to_options(const std::string& name) const {
     options.screenshot_directory = screenshot_directory;
     options.after_last_frame = hold ? AfterLastFrame::Hold : AfterLastFrame::Quit;
     options.program_name = name;
+    options.threads = threads;
     return options;
 }
 
@@ -91,6 +93,9 @@ void add_run_flags(CLI::App& app, RunFlags& flags) {
         ->capture_default_str();
     app.add_flag("--hold", flags.hold,
                  "in a window with --frames: keep showing the last frame until quit");
+    app.add_option("--threads", flags.threads,
+                   "threads that draw each frame (default 0: the cores available)")
+        ->check(CLI::Range(0u, 256u));
 }
 
 std::string program_name(int argc, const char* const* argv, const std::string& fallback) {

@@ -36,8 +36,9 @@ enum class Playback : unsigned char { Paused, Playing };
 class Controller {
 public:
     // Playback starts at frame 0, playing when the animation has an update callback. The
-    // frame has the scene's size (view.width x view.height).
-    explicit Controller(Animation animation);
+    // frame has the scene's size (view.width x view.height). The display file is drawn by a
+    // df::Renderer with these options (threads; incremental redraw).
+    explicit Controller(Animation animation, RenderOptions render = {});
 
     // The program's handler gets the event first; unless it took it, the event is mapped to
     // one of the viewer's actions.

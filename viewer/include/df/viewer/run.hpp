@@ -34,6 +34,8 @@ struct RunOptions {
     AfterLastFrame after_last_frame = AfterLastFrame::Quit;
     // The program's name in messages ("dfview", "clock" …).
     std::string program_name = "dfview";
+    // Threads that draw each frame (0: the cores available).
+    unsigned threads = 0;
     // Window: called after each picture is presented, with the frame index and the pixels read
     // back from the renderer (SDL_RenderReadPixels). For tests; reading back costs time.
     std::function<void(std::int64_t frame, const Framebuffer& shown)> on_present;
