@@ -245,6 +245,37 @@ TEST_CASE("The fixed-point walk of opaque lines is the Bresenham and DDA walk, s
     }
 }
 
+TEST_CASE("The table of step reciprocals holds the divisions it replaces") {
+    for (std::uint64_t steps = 1; steps < df::raster::step_reciprocal_table_size; ++steps) {
+        CAPTURE(steps);
+        REQUIRE(df::raster::step_reciprocals[steps].unit == ~std::uint64_t{0} / steps + 1);
+        REQUIRE(df::raster::step_reciprocals[steps].half_over_steps ==
+                (std::uint64_t{1} << 63) / steps);
+    }
+}
+
+TEST_CASE("The fixed-point walk is exact on both sides of the end of the reciprocal table") {
+    // Every rise of every line of 250 … 262 steps, in the four quadrants and both axes.
+    constexpr int size = 2 * 262 + 1;
+    std::vector<std::uint32_t> buffer(size * size, 0);
+    std::uint32_t value = 1;
+    for (const auto algorithm : {LineAlgorithm::Bresenham, LineAlgorithm::Dda}) {
+        for (int steps = 250; steps <= 262; ++steps) {
+            for (int rise = 0; rise <= steps; ++rise) {
+                for (int quadrant = 0; quadrant < 8; ++quadrant) {
+                    const int major = quadrant & 1 ? -steps : steps;
+                    const int minor = quadrant & 2 ? -rise : rise;
+                    const int dx = quadrant & 4 ? minor : major;
+                    const int dy = quadrant & 4 ? major : minor;
+                    CAPTURE(dx, dy, algorithm == LineAlgorithm::Dda);
+                    REQUIRE(walks_like_the_walker(buffer, size, size, 262, 262, dx, dy, algorithm,
+                                                  ++value));
+                }
+            }
+        }
+    }
+}
+
 TEST_CASE("OpaqueLines draws the reference path's pixels and leaves its phase") {
     const std::uint64_t seed = 17;
     SplitMix64 random{seed};

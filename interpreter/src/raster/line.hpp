@@ -14,6 +14,7 @@
 #include <df/geometry.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
@@ -253,6 +254,28 @@ void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
 // ---------------------------------------------------------------------------------------------
 // The fast path of solid 1-pixel opaque lines.
 
+// The fixed-point step of a walk of `steps` major steps: unit = ceil(2^64 / steps) (mod 2^64),
+// and floor(2^63 / steps), the start's correction for the tie rule. Looked up for short lines
+// (the two 64-bit divisions are most of a short line's set-up latency), divided for long ones.
+struct StepReciprocal {
+    std::uint64_t unit = 0;
+    std::uint64_t half_over_steps = 0;
+};
+
+constexpr StepReciprocal step_reciprocal(std::uint64_t steps) {
+    return {~std::uint64_t{0} / steps + 1, (std::uint64_t{1} << 63) / steps};
+}
+
+inline constexpr std::size_t step_reciprocal_table_size = 256;
+
+inline constexpr auto step_reciprocals = [] {
+    std::array<StepReciprocal, step_reciprocal_table_size> table{};
+    for (std::size_t steps = 1; steps < table.size(); ++steps) {
+        table[steps] = step_reciprocal(steps);
+    }
+    return table;
+}();
+
 // The walk of stroke_line from the pixel at p (memory; rows `stride` pixels apart, downwards)
 // over (dx, dy) device pixels (y up) in one opaque colour, every step, with line_walk's tie
 // rule. Every pixel of the walk must lie in the buffer, and max(|dx|, |dy|) < 2^20.
@@ -263,40 +286,48 @@ void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
 // (k·rise + 1) / 2^64 < 1 / (2·steps), less than the distance of any true value
 // (a multiple of 1 / (2·steps)) from the next integer, so every floor is exact. The carry
 // keeps the loop-carried chain at one addition a pixel, where the decision variable's
-// compare-and-correct needs four.
+// compare-and-correct needs four. A diagonal (rise = steps) takes F = A = 2^64 - 1: acc falls
+// by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries.
+//
+// The orientation of a random line is unpredictable, so the set-up selects by masks (sign
+// masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
+// branch costs more than the whole set-up.
 inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx,
                                std::int64_t dy, LineAlgorithm algorithm, std::uint32_t value) {
-    const std::int64_t adx = dx < 0 ? -dx : dx;
-    const std::int64_t ady = dy < 0 ? -dy : dy;
-    const std::ptrdiff_t x_delta = dx < 0 ? -1 : 1;
-    const std::ptrdiff_t y_delta = dy < 0 ? stride : -stride;
-    if (ady == 0) {
-        fill_pixels(dx < 0 ? p - adx : p, static_cast<int>(adx) + 1, value);
+    if (dy == 0) {
+        fill_pixels(dx < 0 ? p + dx : p, static_cast<int>(dx < 0 ? -dx : dx) + 1, value);
         return;
     }
-    const bool x_major = adx >= ady;
-    const std::int64_t steps = x_major ? adx : ady;
-    const std::int64_t rise = x_major ? ady : adx;
-    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
-    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
+    const std::int64_t x_negative = dx >> 63;
+    const std::int64_t y_negative = dy >> 63;
+    const std::int64_t adx = (dx ^ x_negative) - x_negative;
+    const std::int64_t ady = (dy ^ y_negative) - y_negative;
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = (stride ^ ~y_negative) - ~y_negative; // dy < 0: one row down
+    const std::int64_t x_major = (ady - adx - 1) >> 63;
+    const auto pick = [x_major](std::int64_t if_x, std::int64_t if_y) {
+        return if_y ^ ((if_x ^ if_y) & x_major);
+    };
+    const std::int64_t steps = pick(adx, ady);
+    const std::int64_t rise = adx ^ ady ^ steps;
+    const std::ptrdiff_t major_delta = pick(x_delta, y_delta);
+    const std::ptrdiff_t minor_delta = x_delta ^ y_delta ^ major_delta;
     assert(steps < (std::int64_t{1} << 20));
-    if (rise == steps) {
-        for (std::int64_t count = steps + 1; count > 0; --count, p += major_delta + minor_delta) {
-            *p = value;
-        }
-        return;
-    }
     // Bresenham breaks a tie away from the start when it has the smaller major coordinate
     // (bias = steps), DDA when it has the smaller minor coordinate; else bias = steps - 1.
-    const bool major_up = (x_major ? dx : dy) > 0;
-    const bool minor_up = (x_major ? dy : dx) > 0;
-    const bool away = algorithm == LineAlgorithm::Bresenham ? major_up : minor_up;
+    const std::int64_t major = pick(dx, dy);
+    const std::int64_t minor = dx ^ dy ^ major;
+    const bool away = (algorithm == LineAlgorithm::Bresenham ? major : minor) > 0;
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
-    const std::uint64_t unit = ~std::uint64_t{0} / unsigned_steps + 1; // ceil(2^64 / steps)
-    const std::uint64_t step = static_cast<std::uint64_t>(rise) * unit;
+    const StepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
+                                          ? step_reciprocals[unsigned_steps]
+                                          : step_reciprocal(unsigned_steps);
+    const std::uint64_t diagonal = std::uint64_t{0} - (rise == steps);
+    const std::uint64_t step = (static_cast<std::uint64_t>(rise) * reciprocal.unit) | diagonal;
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
-    const std::uint64_t half = std::uint64_t{1} << 63;
-    std::uint64_t acc = away ? half : half - half / unsigned_steps;
+    const std::uint64_t toward = std::uint64_t{away} - 1; // all ones unless away
+    std::uint64_t acc =
+        ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
     for (std::int64_t count = steps + 1; count > 0; --count) {
         *p = value;
         const std::uint64_t next = acc + step;
