@@ -100,7 +100,7 @@ public:
 
     void walk() {
         for (const Instruction& instruction : view_.instructions) {
-            std::visit(*this, instruction);
+            step(instruction);
         }
     }
 
@@ -109,7 +109,7 @@ public:
     void walk(std::size_t first, std::size_t last) {
         last = std::min(last, view_.instructions.size());
         for (std::size_t i = first; i < last; ++i) {
-            std::visit(*this, view_.instructions[i]);
+            step(view_.instructions[i]);
         }
     }
     void resume(const PlaybackState& playback) {
@@ -275,6 +275,20 @@ public:
 
 private:
     Point device(Point world) const { return to_device_.apply(world); }
+
+    // The instructions of drawings made of lines (colour, move, line) are tested for first and
+    // handled inline: a short line costs about as much as std::visit's indirect call of each.
+    void step(const Instruction& instruction) {
+        if (const auto* line = std::get_if<op::Line>(&instruction)) {
+            (*this)(*line);
+        } else if (const auto* move = std::get_if<op::Move>(&instruction)) {
+            (*this)(*move);
+        } else if (const auto* color = std::get_if<op::SetColor>(&instruction)) {
+            (*this)(*color);
+        } else {
+            std::visit(*this, instruction);
+        }
+    }
 
     const std::vector<Point>& device_points(std::span<const double> values) {
         // Sized first, so that the loop is plain arithmetic (no capacity check a point).
