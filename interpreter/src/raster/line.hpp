@@ -292,8 +292,10 @@ inline constexpr auto step_reciprocals = [] {
 // The orientation of a random line is unpredictable, so the set-up selects by masks (sign
 // masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
 // branch costs more than the whole set-up.
-inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx,
-                               std::int64_t dy, LineAlgorithm algorithm, std::uint32_t value) {
+[[gnu::always_inline]] inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride,
+                                                      std::int64_t dx, std::int64_t dy,
+                                                      LineAlgorithm algorithm,
+                                                      std::uint32_t value) {
     if (dy == 0) {
         fill_pixels(dx < 0 ? p + dx : p, static_cast<int>(dx < 0 ? -dx : dx) + 1, value);
         return;
@@ -328,13 +330,22 @@ inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int
     const std::uint64_t toward = std::uint64_t{away} - 1; // all ones unless away
     std::uint64_t acc =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
-    for (std::int64_t count = steps + 1; count > 0; --count) {
-        *p = value;
+    const auto advance = [&] {
         const std::uint64_t next = acc + step;
         const std::ptrdiff_t carry = next < acc;
         acc = next;
         p += major_delta + (minor_delta & -carry);
+    };
+    // Pixels in pairs, then the end pixel (offset(steps) = rise), which an even count has just
+    // written: no branch on the parity.
+    std::uint32_t* const end = p + steps * major_delta + rise * minor_delta;
+    for (auto pairs = static_cast<std::uint64_t>(steps + 1) / 2; pairs > 0; --pairs) {
+        *p = value;
+        advance();
+        *p = value;
+        advance();
     }
+    *end = value;
 }
 
 // Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
