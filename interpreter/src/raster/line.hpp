@@ -292,13 +292,14 @@ inline constexpr auto step_reciprocals = [] {
 // The orientation of a random line is unpredictable, so the set-up selects by masks (sign
 // masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
 // branch costs more than the whole set-up.
-[[gnu::always_inline]] inline void opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride,
-                                                      std::int64_t dx, std::int64_t dy,
-                                                      LineAlgorithm algorithm,
-                                                      std::uint32_t value) {
+// Returns the walk's steps, max(|dx|, |dy|).
+[[gnu::always_inline]] inline std::int64_t
+opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std::int64_t dy,
+                   LineAlgorithm algorithm, std::uint32_t value) {
     if (dy == 0) {
-        fill_pixels(dx < 0 ? p + dx : p, static_cast<int>(dx < 0 ? -dx : dx) + 1, value);
-        return;
+        const std::int64_t steps = dx < 0 ? -dx : dx;
+        fill_pixels(dx < 0 ? p + dx : p, static_cast<int>(steps) + 1, value);
+        return steps;
     }
     const std::int64_t x_negative = dx >> 63;
     const std::int64_t y_negative = dy >> 63;
@@ -346,6 +347,7 @@ inline constexpr auto step_reciprocals = [] {
         advance();
     }
     *end = value;
+    return steps;
 }
 
 // Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
@@ -367,8 +369,8 @@ public:
             const auto y0 = static_cast<std::int64_t>(a.y);
             const std::int64_t dx = static_cast<std::int64_t>(b.x) - x0;
             const std::int64_t dy = static_cast<std::int64_t>(b.y) - y0;
-            opaque_walk_memory(bottom_ - y0 * stride_ + x0, stride_, dx, dy, algorithm, argb);
-            const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+            const std::int64_t steps =
+                opaque_walk_memory(bottom_ - y0 * stride_ + x0, stride_, dx, dy, algorithm, argb);
             phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
             return;
         }
