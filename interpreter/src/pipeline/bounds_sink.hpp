@@ -53,6 +53,9 @@ public:
     void boundary(Point, Color, const raster::Paint&) { everything(); }
 
     DeviceBounds bounds() const {
+        if (x0_ > x1_ || y0_ > y1_) {
+            return DeviceBounds{}; // nothing drawn (the casts below would wrap)
+        }
         DeviceBounds b{static_cast<int>(std::max<long long>(x0_, clip_.x0)),
                        static_cast<int>(std::max<long long>(y0_, clip_.y0)),
                        static_cast<int>(std::min<long long>(x1_, clip_.x1)),
