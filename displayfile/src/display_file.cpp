@@ -75,6 +75,11 @@ void DisplayFile::touch(Segment& row) {
     revision_ = row.revision;
 }
 
+void DisplayFile::touch_contents(Segment& row) {
+    touch(row);
+    row.contents_revision = row.revision;
+}
+
 DisplayFile::DisplayFile() : DisplayFile(Limits{}) {}
 
 DisplayFile::DisplayFile(Limits limits) : limits_(limits) {
@@ -121,7 +126,7 @@ void DisplayFile::create_segment(SegmentName name) {
     order_.push_back(next_order_++);
     open_ = name;
     current_ = AttributeState{};
-    touch(rows_.back());
+    touch_contents(rows_.back());
 }
 
 void DisplayFile::close_segment() {
@@ -146,7 +151,7 @@ void DisplayFile::close_segment() {
     fresh.text_start = text_.size();
     open_.reset();
     current_ = AttributeState{};
-    touch(fresh);
+    touch_contents(fresh);
 }
 
 void DisplayFile::delete_segment(SegmentName name) {
@@ -223,7 +228,7 @@ void DisplayFile::remove_contents(std::size_t position) {
     row.size = 0;
     row.values_size = 0;
     row.text_size = 0;
-    touch(row);
+    touch_contents(row);
 }
 
 // ---- segment attributes -----------------------------------------------------------------
@@ -290,7 +295,7 @@ void DisplayFile::append(const Instruction& instruction) {
     store_.push_back(instruction); // strong guarantee of push_back
     Segment& row = rows_.back();
     ++row.size;
-    touch(row);
+    touch_contents(row);
 }
 
 template <class Op>

@@ -1,7 +1,11 @@
 // The Renderer's fast paths against the plain path: banded multi-threaded full frames and
 // incremental redraw of damaged rectangles give exactly the pixels of df::render.
+#include "pipeline/content_bounds.hpp"
+#include "pipeline/device_space.hpp"
+
 #include <df/display_file.hpp>
 #include <df/interpreter.hpp>
+#include <df/print.hpp>
 #include <df/renderer.hpp>
 
 #include <catch2/catch.hpp>
@@ -282,4 +286,102 @@ TEST_CASE("Renderer bounds equal segment_bounds and follow changes") {
     file.set_transform(1, df::Transform2D::translate(20, 0));
     CHECK(renderer.bounds(file, view, 1) == df::segment_bounds(file, view, 1));
     CHECK(renderer.bounds(file, view, 9).empty());
+}
+
+TEST_CASE("Conservative bounds from the content box hold the exact segment bounds") {
+    // Random contents of every family, under random rotations, scales, shears and far
+    // translations: the box found without a walk holds segment_bounds.
+    std::mt19937_64 rng(20261214);
+    int bounded = 0;
+    for (int i = 0; i < 400; ++i) {
+        df::DisplayFile file;
+        file.create_segment(1);
+        if (i % 5 == 0) {
+            file.set_text_size(1 + static_cast<std::uint32_t>(rng() % 3));
+        }
+        random_contents(file, rng, 160, 120);
+        if (i % 7 == 0) {
+            file.set_line_width(1 + static_cast<std::uint32_t>(rng() % 9));
+            const std::array<Point, 4> p{{{10, 10}, {60, 30}, {40, 90}, {5, 70}}};
+            file.bspline(3, p);
+            file.hermite({20, 20}, {100, 40}, {300, -200}, {-150, 80});
+            file.arc({80, 60}, 30, 10, 100);
+            file.set_marker(df::MarkerType::Circle);
+            file.mark({150, 5});
+        }
+        file.close_segment();
+        const double scale = i % 4 == 0 ? 0.25 + static_cast<double>(rng() % 300) / 100 : 1.0;
+        const double far = i % 9 == 0 ? 1e6 : 0.0;
+        df::Transform2D t =
+            df::Transform2D::rotate_about(static_cast<double>(rng() % 360), {80, 60}) *
+            df::Transform2D::scale(scale, i % 3 == 0 ? 1.0 / scale : scale);
+        t = df::Transform2D::translate(static_cast<double>(rng() % 81) - 40 + far, 0) * t;
+        if (i % 6 == 0) {
+            t = df::Transform2D::matrix(1, 0.5, 0, 0.25, 1, 0) * t; // a shear
+        }
+        file.set_transform(1, t);
+        df::View view = view_of(160, 120);
+        if (i % 2 == 0) {
+            view.viewport = df::Box{10, 15, 150, 100};
+        }
+        const auto space = df::pipeline::device_space(view);
+        REQUIRE(space);
+        const auto row = file.segment(1);
+        REQUIRE(row);
+        const df::pipeline::ContentBox contents = df::pipeline::content_box(file.view(*row));
+        const auto loose = df::pipeline::conservative_bounds(
+            contents, space->window_to_device * row->attributes.transform, *space);
+        const df::DeviceBounds exact = df::segment_bounds(file, view, 1);
+        CAPTURE(i, exact.x0, exact.y0, exact.x1, exact.y1);
+        if (!loose) {
+            continue;
+        }
+        ++bounded;
+        if (exact.empty()) {
+            continue;
+        }
+        CAPTURE(loose->x0, loose->y0, loose->x1, loose->y1);
+        CAPTURE(df::format_listing(file, 1), contents.x0, contents.y0, contents.x1, contents.y1,
+                contents.pad);
+        CAPTURE(t.a(), t.b(), t.c(), t.d(), t.e(), t.f(), view.viewport.has_value());
+        REQUIRE_FALSE(loose->empty());
+        CHECK(loose->x0 <= exact.x0);
+        CHECK(loose->y0 <= exact.y0);
+        CHECK(loose->x1 >= exact.x1);
+        CHECK(loose->y1 >= exact.y1);
+    }
+    CHECK(bounded > 300);
+}
+
+TEST_CASE("Bands cut by estimated work give the single-threaded picture, empty bands too") {
+    // The work of a picture crowded into a few rows (or into none: everything off the frame)
+    // puts several band edges on one row, so that some bands are empty.
+    std::mt19937_64 rng(91);
+    for (int i = 0; i < 60; ++i) {
+        df::DisplayFile file;
+        const int rows = 1 + static_cast<int>(rng() % 12);
+        const double base = static_cast<double>(rng() % 160) - 20;
+        for (int s = 1; s <= 40; ++s) {
+            file.create_segment(s);
+            file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+            const double x = static_cast<double>(rng() % 200);
+            const double y = base + static_cast<double>(rng() % static_cast<unsigned>(rows));
+            file.move({x, y});
+            file.line({x + static_cast<double>(rng() % 60) - 30, y});
+            if (s % 5 == 0) {
+                file.fill_circle({x, y}, static_cast<double>(rng() % 6));
+            }
+            file.close_segment();
+        }
+        const df::View view = view_of(200, 140);
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        for (const unsigned threads : {2u, 3u, 4u}) {
+            df::Renderer renderer(df::RenderOptions{threads, df::Incremental::Off});
+            df::Framebuffer actual;
+            renderer.render(file, view, actual);
+            CAPTURE(i, threads);
+            REQUIRE(actual == expected);
+        }
+    }
 }

@@ -42,6 +42,10 @@ struct Segment {
     // Changes whenever the segment's contents or attributes do; unique in the process, so an
     // equal revision means an equal segment.
     std::uint64_t revision = 0;
+    // Changes whenever the segment's instructions do (not its attributes); unique in the
+    // process like revision, so that what depends only on the contents (their world-space
+    // box) can be cached across transform changes.
+    std::uint64_t contents_revision = 0;
 };
 
 // A read-only view of one segment's instructions and operands, for the interpreter.
@@ -151,6 +155,7 @@ public:
 private:
     Segment& settable_row(SegmentName name);
     void touch(Segment& row);
+    void touch_contents(Segment& row);
     void remove_contents(std::size_t position);
     std::size_t position_of(std::uint64_t order) const;
     void append(const Instruction& instruction);

@@ -3,6 +3,7 @@
 // so they equal df::render exactly; a picture with a flood or boundary fill (which depends on
 // the whole picture) is always drawn whole on one thread.
 #include "pipeline/bounds_sink.hpp"
+#include "pipeline/content_bounds.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
 #include "raster/canvas.hpp"
@@ -202,6 +203,10 @@ struct Renderer::Impl {
         std::uint64_t revision = 0;
         DeviceBounds bounds;
         bool raster_operation = false;
+        // The contents' world box, for bounds without a walk (valid for contents_revision).
+        std::uint64_t contents_revision = 0;
+        bool has_contents = false;
+        pipeline::ContentBox contents;
     };
 
     RenderOptions options;
@@ -279,9 +284,9 @@ struct Renderer::Impl {
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
-    // A full redraw. In parallel, the frame is cut into bands and each band draws only the
-    // segments whose cached bounds meet it (`bounds` runs parallel to `order`); the bands are
-    // taken by the threads from a shared counter, so a thread that finishes early takes more.
+    // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
+    // and each band draws only the segments whose bounds meet it (`bounds` runs parallel to
+    // `order`; conservative bounds will do); the threads take the bands from a shared counter.
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
                    std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
                    PixelView target, bool parallel) {
@@ -293,12 +298,12 @@ struct Renderer::Impl {
         const int height = target.height;
         stats.threads = parallel ? pool.threads() : 1;
         band_orders.resize(bands);
+        cut_bands(order, bounds, height, bands, parallel);
         std::atomic<std::size_t> walks{0};
         pool.run(bands, [&](unsigned band) {
             // Device rows [y0, y1] of this band; memory rows are filled with the background.
-            const int y0 = static_cast<int>(static_cast<long long>(height) * band / bands);
-            const int y1 =
-                static_cast<int>(static_cast<long long>(height) * (band + 1) / bands) - 1;
+            const int y0 = band_edges[band];
+            const int y1 = band_edges[band + 1] - 1;
             for (int y = y0; y <= y1; ++y) {
                 raster::fill_pixels(target.row(height - 1 - y), target.width, view.background.argb);
             }
@@ -325,10 +330,68 @@ struct Renderer::Impl {
         stats.segments_drawn = walks.load();
     }
 
-    // Bands per thread: more than one, so that uneven bands even out, and small enough (a
-    // 1920-pixel-wide band of 1080 / 8 rows is 1 MB) to stay in a core's cache while drawn.
-    static constexpr unsigned bands_per_thread = 4;
+    // One band per thread, cut by estimated work (cut_bands): every band edge costs a second
+    // walk of the segments across it and the clipped path for their lines across it. W6 on two
+    // threads, instructions of both threads per frame (callgrind; one thread: 12.6 M): 13.9 M
+    // with 1 band per thread, 15.6 M with 2, 19.0 M with 4 (the bands used to be 4 per thread,
+    // cut evenly, taken from a shared counter to even out uneven bands).
+    static constexpr unsigned bands_per_thread = 1;
     std::vector<std::vector<const Segment*>> band_orders;
+    std::vector<int> band_edges; // band b is device rows [band_edges[b], band_edges[b + 1])
+    std::vector<double> row_work;
+
+    // Cuts the rows into bands of about equal estimated work, so that few bands (each band
+    // edge costs a second walk of the segments across it and clipped lines) still keep the
+    // threads equally busy. A segment's work (its instructions and points) is spread evenly
+    // over the rows of its bounds, on top of a floor for clearing the rows.
+    void cut_bands(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
+                   int height, unsigned bands, bool balance) {
+        band_edges.assign(bands + 1, height);
+        band_edges[0] = 0;
+        constexpr int bin_rows = 8;
+        const int bins = (height + bin_rows - 1) / bin_rows;
+        if (!balance || bands < 2 || bins < 1) {
+            for (unsigned b = 0; b <= bands; ++b) {
+                band_edges[b] = static_cast<int>(static_cast<long long>(height) * b / bands);
+            }
+            return;
+        }
+        row_work.assign(static_cast<std::size_t>(bins) + 1, 0.0); // differences, then work
+        double total = 0.0;
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            const DeviceBox& box = bounds[i];
+            const int first = std::clamp(box.y0, 0, height - 1) / bin_rows;
+            const int last = std::clamp(box.y1, 0, height - 1) / bin_rows;
+            if (box.empty() || box.y1 < 0 || box.y0 >= height) {
+                continue;
+            }
+            // Instructions, points, and pixels for fills (a 64x64 box counts as a point).
+            const double work = 1.0 + static_cast<double>(order[i]->size) +
+                                0.5 * static_cast<double>(order[i]->values_size) +
+                                static_cast<double>(area(box)) / 4096.0;
+            const double per_bin = work / (last - first + 1);
+            row_work[static_cast<std::size_t>(first)] += per_bin;
+            row_work[static_cast<std::size_t>(last) + 1] -= per_bin;
+            total += work;
+        }
+        const double floor = 0.25 * (total > 0.0 ? total : 1.0) / bins;
+        double running = 0.0;
+        double density = 0.0;
+        for (int k = 0; k < bins; ++k) {
+            density += row_work[static_cast<std::size_t>(k)];
+            row_work[static_cast<std::size_t>(k)] = density + floor;
+            running += density + floor;
+        }
+        // Band b ends at the first bin where the running work passes b / bands of it all.
+        double sum = 0.0;
+        unsigned b = 1;
+        for (int k = 0; k < bins && b < bands; ++k) {
+            sum += row_work[static_cast<std::size_t>(k)];
+            while (b < bands && sum >= running * b / bands) {
+                band_edges[b++] = std::min(height, (k + 1) * bin_rows);
+            }
+        }
+    }
     std::vector<DeviceBox> order_bounds;
     // Brings the back buffer (the frame before last) up to the front (the last frame) when
     // that is cheap: where both pictures are of one view and no raster operation, they differ
@@ -373,16 +436,37 @@ struct Renderer::Impl {
         behind = ahead;
     }
 
-    // The cached bounds of the segments in order (filling the cache where it is stale), and
-    // whether any holds a raster operation.
-    bool bounds_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
-                         const View& view, std::span<const Segment* const> order) {
+    // Conservative bounds of the segments in order (each from its cached content box under
+    // its transform: no walk, which is what a full frame of moving segments would otherwise
+    // pay per segment before drawing), for culling them from bands; and whether any holds a
+    // raster operation. A segment whose box cannot be bounded that way is walked.
+    bool conservative_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                               const View& view, std::span<const Segment* const> order) {
+        use_view(view);
         bool whole = false;
         order_bounds.clear();
         for (const Segment* row : order) {
-            const CacheEntry& e = entry(file, space, view, *row);
-            order_bounds.push_back(to_box(e.bounds));
-            whole = whole || e.raster_operation;
+            CacheEntry& e = cache[row->name];
+            if (!e.has_contents || e.contents_revision != row->contents_revision) {
+                e.contents = pipeline::content_box(file.view(*row));
+                e.contents_revision = row->contents_revision;
+                e.has_contents = true;
+            }
+            whole = whole || e.contents.raster_operation;
+            const auto b = pipeline::conservative_bounds(
+                e.contents, space.window_to_device * row->attributes.transform, space);
+            if (!b) {
+                if (e.revision != row->revision) {
+                    fill(e, file, space, view, *row);
+                }
+                order_bounds.push_back(to_box(e.bounds));
+                continue;
+            }
+            DeviceBox box = to_box(*b);
+            if (row->attributes.highlighting == Highlighting::On && !box.empty()) {
+                box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
+            }
+            order_bounds.push_back(box);
         }
         return whole;
     }
@@ -420,8 +504,7 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
         s.draw_full(file, view, *space, order, {}, target.view(), false);
         return;
     }
-    s.refresh(file, *space, view, file.segments());
-    const bool whole = s.bounds_in_order(file, *space, view, order);
+    const bool whole = s.conservative_in_order(file, *space, view, order);
     s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
 }
 
