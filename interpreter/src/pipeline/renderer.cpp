@@ -162,17 +162,43 @@ struct Snapshot {
     bool valid = false;
     bool whole = false; // a segment holds a raster operation (the picture depends on all of it)
     View view;
-    std::vector<SegmentState> segments; // sorted by name
+    std::vector<SegmentState> segments; // in the display file's row order
 };
 
 // Adds to damage the old and new bounds of every segment that changed, appeared or went away
 // between two snapshots.
 void add_changes(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage) {
+    const std::size_t n = from.segments.size();
+    // Usually both list the same names in the same order (no segment created, deleted or
+    // renamed): then they are compared row by row, without sorting.
+    bool same_rows = n == to.segments.size();
+    for (std::size_t i = 0; same_rows && i < n; ++i) {
+        same_rows = from.segments[i].name == to.segments[i].name;
+    }
+    if (same_rows) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const SegmentState& a = from.segments[i];
+            const SegmentState& b = to.segments[i];
+            if (a.revision != b.revision) {
+                add_damage(damage, a.bounds);
+                add_damage(damage, b.bounds);
+            }
+        }
+        return;
+    }
+    // Otherwise merged by name.
+    const auto by_name = [](const SegmentState& a, const SegmentState& b) {
+        return a.name < b.name;
+    };
+    std::vector<SegmentState> old_states = from.segments;
+    std::vector<SegmentState> new_states = to.segments;
+    std::sort(old_states.begin(), old_states.end(), by_name);
+    std::sort(new_states.begin(), new_states.end(), by_name);
     std::size_t i = 0;
     std::size_t j = 0;
-    while (i < from.segments.size() || j < to.segments.size()) {
-        const SegmentState* a = i < from.segments.size() ? &from.segments[i] : nullptr;
-        const SegmentState* b = j < to.segments.size() ? &to.segments[j] : nullptr;
+    while (i < old_states.size() || j < new_states.size()) {
+        const SegmentState* a = i < old_states.size() ? &old_states[i] : nullptr;
+        const SegmentState* b = j < new_states.size() ? &new_states[j] : nullptr;
         if (a && (!b || a->name < b->name)) {
             add_damage(damage, a->bounds);
             ++i;
@@ -221,6 +247,7 @@ struct Renderer::Impl {
     void use_view(const View& view) {
         if (!cache_view || !(*cache_view == view)) {
             cache.clear();
+            by_row.clear();
             cache_view = view;
         }
     }
@@ -252,16 +279,30 @@ struct Renderer::Impl {
     // many are stale (an animation that moves every segment): bounding is a walk of each
     // segment, and done on one thread it was the serial part that kept two threads from
     // doubling a full frame's speed. The map's nodes are made first, on this thread, so that
-    // the workers only write into distinct entries.
+    // the workers only write into distinct entries. row_entries[i] is then row i's entry (none
+    // for an invisible or empty row).
     void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
                  std::span<const Segment> rows) {
         use_view(view);
         stale.clear();
-        for (const Segment& row : rows) {
+        row_entries.assign(rows.size(), nullptr);
+        if (by_row.size() != rows.size()) {
+            by_row.assign(rows.size(), {0, nullptr});
+        }
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const Segment& row = rows[i];
             if (row.attributes.visibility != Visibility::Visible || row.size == 0) {
                 continue;
             }
-            CacheEntry& e = cache[row.name];
+            // The entry of the row found at this place last time, when it is the same name:
+            // no hashing for a display file whose table did not change.
+            auto& [name, known] = by_row[i];
+            if (known == nullptr || name != row.name) {
+                known = &cache[row.name];
+                name = row.name;
+            }
+            CacheEntry& e = *known;
+            row_entries[i] = &e;
             if (e.revision != row.revision) {
                 stale.push_back({&row, &e});
             }
@@ -282,6 +323,10 @@ struct Renderer::Impl {
             }
         });
     }
+    std::vector<CacheEntry*> row_entries;
+    // The cache entry of each row position's name the last time (node pointers of the map
+    // stay valid until it is cleared).
+    std::vector<std::pair<SegmentName, CacheEntry*>> by_row;
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
     // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
@@ -436,6 +481,85 @@ struct Renderer::Impl {
         behind = ahead;
     }
 
+    // The segments (indices into order_bounds) whose bounds meet each run of 2^row_shift
+    // rows, so that a damaged rectangle tests only the segments of its rows instead of all
+    // (W7: 9 rectangles x 1,000 segments was ~220,000 instructions a frame). Compressed rows:
+    // the indices of run r are row_index[row_start[r] … row_start[r + 1]), rising.
+    static constexpr int row_shift = 6;
+    std::vector<std::uint32_t> row_start;
+    std::vector<std::uint32_t> row_index;
+    std::vector<std::uint32_t> seen; // per index: the last rectangle that listed it
+    std::uint32_t rectangle_serial = 0;
+
+    void index_rows(int height) {
+        const int runs = (std::max(height, 1) - 1) / (1 << row_shift) + 1;
+        const auto runs_of = [&](const DeviceBox& b, int& first, int& last) {
+            if (b.empty() || b.y1 < 0 || b.y0 >= height) {
+                return false;
+            }
+            first = std::max(b.y0, 0) >> row_shift;
+            last = std::min(b.y1, height - 1) >> row_shift;
+            return true;
+        };
+        row_start.assign(static_cast<std::size_t>(runs) + 1, 0);
+        for (const DeviceBox& b : order_bounds) {
+            int first = 0;
+            int last = 0;
+            if (runs_of(b, first, last)) {
+                for (int r = first; r <= last; ++r) {
+                    ++row_start[static_cast<std::size_t>(r) + 1];
+                }
+            }
+        }
+        for (std::size_t r = 1; r < row_start.size(); ++r) {
+            row_start[r] += row_start[r - 1];
+        }
+        row_index.resize(row_start.back());
+        std::vector<std::uint32_t>& next = seen; // as the fill positions for now
+        next.assign(row_start.begin(), row_start.end() - 1);
+        for (std::size_t k = 0; k < order_bounds.size(); ++k) {
+            int first = 0;
+            int last = 0;
+            if (runs_of(order_bounds[k], first, last)) {
+                for (int r = first; r <= last; ++r) {
+                    row_index[next[static_cast<std::size_t>(r)]++] = static_cast<std::uint32_t>(k);
+                }
+            }
+        }
+        seen.assign(order_bounds.size(), 0);
+        rectangle_serial = 0;
+    }
+
+    // The segments of order whose bounds meet d, in order.
+    void touching(const DeviceBox& d, std::span<const Segment* const> order,
+                  std::vector<const Segment*>& out) {
+        out.clear();
+        candidates.clear();
+        ++rectangle_serial;
+        const int runs = static_cast<int>(row_start.size()) - 1;
+        const int first = std::clamp(d.y0 >> row_shift, 0, runs - 1);
+        const int last = std::clamp(d.y1 >> row_shift, 0, runs - 1);
+        for (int r = first; r <= last; ++r) {
+            for (std::uint32_t i = row_start[static_cast<std::size_t>(r)];
+                 i < row_start[static_cast<std::size_t>(r) + 1]; ++i) {
+                const std::uint32_t k = row_index[i];
+                if (seen[k] == rectangle_serial) {
+                    continue;
+                }
+                seen[k] = rectangle_serial;
+                const DeviceBox& b = order_bounds[k];
+                if (b.x0 <= d.x1 && d.x0 <= b.x1 && b.y0 <= d.y1 && d.y0 <= b.y1) {
+                    candidates.push_back(k);
+                }
+            }
+        }
+        std::sort(candidates.begin(), candidates.end());
+        for (const std::uint32_t k : candidates) {
+            out.push_back(order[k]);
+        }
+    }
+    std::vector<std::uint32_t> candidates;
+
     // Conservative bounds of the segments in order (each from its cached content box under
     // its transform: no walk, which is what a full frame of moving segments would otherwise
     // pay per segment before drawing), for culling them from bands; and whether any holds a
@@ -545,31 +669,20 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     bool whole = false;
     const std::span<const Segment> rows = file.segments();
     s.refresh(file, *space, view, rows);
-    now.segments.reserve(rows.size());
-    for (const Segment& row : rows) {
-        SegmentState state{row.name, row.revision, DeviceBox{}};
-        if (row.attributes.visibility == Visibility::Visible && row.size > 0) {
-            const Impl::CacheEntry& e = s.entry(file, *space, view, row);
-            state.bounds = to_box(e.bounds);
-            whole = whole || e.raster_operation;
+    now.segments.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        SegmentState& state = now.segments[i];
+        state = {rows[i].name, rows[i].revision, DeviceBox{}};
+        if (const Impl::CacheEntry* e = s.row_entries[i]) {
+            state.bounds = to_box(e->bounds);
+            whole = whole || e->raster_operation;
         }
-        now.segments.push_back(state);
     }
     now.whole = whole;
     // The bounds in drawing order, from the states above (order points into rows).
     s.order_bounds.clear();
     for (const Segment* row : order) {
         s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
-    }
-    // Usually sorted but for a short tail (segments created in name order, the unnamed segment
-    // 0 last): sort the tail and merge it in, linear time then.
-    const auto by_name = [](const SegmentState& a, const SegmentState& b) {
-        return a.name < b.name;
-    };
-    const auto tail = std::is_sorted_until(now.segments.begin(), now.segments.end(), by_name);
-    if (tail != now.segments.end()) {
-        std::sort(tail, now.segments.end(), by_name);
-        std::inplace_merge(now.segments.begin(), tail, now.segments.end(), by_name);
     }
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
@@ -593,20 +706,16 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*> touching;
+        s.index_rows(height);
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
                 continue;
             }
             for (int y = d.y0; y <= d.y1; ++y) {
-                std::fill_n(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
-                            view.background.argb);
+                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
+                                    view.background.argb);
             }
-            touching.clear();
-            for (std::size_t k = 0; k < order.size(); ++k) {
-                if (!intersect(s.order_bounds[k], d).empty()) {
-                    touching.push_back(order[k]);
-                }
-            }
+            s.touching(d, order, touching);
             pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
