@@ -385,3 +385,49 @@ TEST_CASE("Bands cut by estimated work give the single-threaded picture, empty b
         }
     }
 }
+
+TEST_CASE("A crowded scene with a few segments moving per frame equals a full redraw each frame") {
+    // W7 in small: closed jagged polylines over each other, a few rotating per frame (some the
+    // same as the frame before, so that this frame's damage overlaps the back buffer's
+    // catch-up), drawn incrementally on one and two threads.
+    std::mt19937_64 rng(4711);
+    df::DisplayFile file;
+    const int segments = 150;
+    std::vector<Point> centres;
+    for (int s = 1; s <= segments; ++s) {
+        file.create_segment(s);
+        file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        const Point c{static_cast<double>(rng() % 220) - 10, static_cast<double>(rng() % 170) - 10};
+        centres.push_back(c);
+        std::vector<Point> outline;
+        const double radius = 6 + static_cast<double>(rng() % 20);
+        for (int k = 0; k <= 12; ++k) {
+            const double r = k % 2 ? radius : radius / 2;
+            const double a = 2 * 3.14159265358979 * (k % 12) / 12;
+            outline.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+        }
+        file.polyline(outline);
+        file.close_segment();
+    }
+    const df::View view = view_of(200, 150);
+    for (const unsigned threads : {1u, 2u}) {
+        df::Renderer renderer(df::RenderOptions{threads, df::Incremental::On});
+        int incremental = 0;
+        for (int frame = 0; frame < 50; ++frame) {
+            const int moving = 1 + static_cast<int>(rng() % 4);
+            for (int m = 0; m < moving; ++m) {
+                const int s = frame % 3 == 0 && m == 0 ? 1 + (frame * 7) % segments
+                                                       : 1 + static_cast<int>(rng() % segments);
+                file.set_transform(
+                    s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360),
+                                                     centres[static_cast<std::size_t>(s - 1)]));
+            }
+            df::Framebuffer expected;
+            df::render(file, view, expected);
+            CAPTURE(threads, frame);
+            REQUIRE(renderer.render_frame(file, view) == expected);
+            incremental += renderer.last_stats().full ? 0 : 1;
+        }
+        CHECK(incremental > 40);
+    }
+}

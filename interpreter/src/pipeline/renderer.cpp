@@ -11,6 +11,7 @@
 #include <df/renderer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -438,47 +439,80 @@ struct Renderer::Impl {
         }
     }
     std::vector<DeviceBox> order_bounds;
-    // Brings the back buffer (the frame before last) up to the front (the last frame) when
-    // that is cheap: where both pictures are of one view and no raster operation, they differ
-    // only inside the old and new bounds of the segments that changed between them, which are
-    // copied over. The next frame then redraws only what changed since the last one, instead
-    // of what changed in the last two: half the damage of a double-buffered animation, for
-    // the price of a copy.
-    void catch_up_back_buffer() {
-        Snapshot& behind = shown[back];
+    // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
+    // when that is cheap: where both pictures are of one view and no raster operation, they
+    // differ only inside the old and new bounds of the segments that changed between them
+    // (left in catch_up). The next frame then redraws only what changed since the last one,
+    // instead of what changed in the last two: half the damage of a double-buffered
+    // animation, for the price of a copy, which copy_catch_up makes once the frame's own
+    // damage is known (none for a full redraw; none inside what the frame redraws anyway).
+    bool plan_catch_up() {
+        const Snapshot& behind = shown[back];
         const Snapshot& ahead = shown[1 - back];
+        catch_up.clear();
         if (options.incremental != Incremental::On || !behind.valid || !ahead.valid ||
             behind.whole || ahead.whole || !(behind.view == ahead.view)) {
-            return;
+            return false;
         }
         const auto space = pipeline::device_space(ahead.view);
         if (!space) {
-            return;
+            return false;
         }
-        std::vector<DeviceBox> changed;
-        add_changes(behind, ahead, changed);
+        add_changes(behind, ahead, catch_up);
         long long changed_area = 0;
-        for (DeviceBox& d : changed) {
+        for (DeviceBox& d : catch_up) {
             d = intersect(d, space->clip_pixels);
             changed_area += area(d);
         }
-        const int width = frame.width();
-        const int height = frame.height();
-        if (changed_area * 2 > static_cast<long long>(width) * height) {
-            return; // as dear as a redraw
+        const long long frame_area = static_cast<long long>(frame.width()) * frame.height();
+        if (changed_area * 2 > frame_area) {
+            catch_up.clear();
+            return false; // as dear as a redraw
         }
+        return true;
+    }
+    std::vector<DeviceBox> catch_up;
+
+    // Copies the catch_up rectangles from the front buffer to the back, but for the parts of
+    // each row inside the damaged rectangles (at most 64), which are cleared and redrawn.
+    void copy_catch_up(std::span<const DeviceBox> damage) {
         const Framebuffer& from = frame.front();
         Framebuffer& to = frame.back();
-        for (const DeviceBox& d : changed) {
-            if (d.empty()) {
-                continue;
+        const int height = frame.height();
+        std::array<DeviceBox, 64> inside{}; // the damage within c
+        std::array<std::pair<int, int>, 64> covered{};
+        for (const DeviceBox& c : catch_up) {
+            std::size_t m = 0;
+            for (const DeviceBox& d : damage) {
+                const DeviceBox both = intersect(c, d);
+                if (!both.empty() && m < inside.size()) {
+                    inside[m++] = both;
+                }
             }
-            for (int y = d.y0; y <= d.y1; ++y) {
-                const std::ptrdiff_t offset = (height - 1 - y) * from.stride() + d.x0;
-                std::copy_n(from.data() + offset, d.x1 - d.x0 + 1, to.data() + offset);
+            for (int y = c.y0; y <= c.y1; ++y) {
+                std::size_t n = 0;
+                for (std::size_t k = 0; k < m; ++k) {
+                    if (inside[k].y0 <= y && y <= inside[k].y1) {
+                        covered[n++] = {inside[k].x0, inside[k].x1};
+                    }
+                }
+                if (n > 1) {
+                    std::sort(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(n));
+                }
+                const std::ptrdiff_t row = (height - 1 - y) * from.stride();
+                int x = c.x0;
+                const auto copy_to = [&](int end) { // [x, end)
+                    if (end > x) {
+                        std::copy_n(from.data() + row + x, end - x, to.data() + row + x);
+                    }
+                };
+                for (std::size_t k = 0; k < n; ++k) {
+                    copy_to(covered[k].first);
+                    x = std::max(x, covered[k].second + 1);
+                }
+                copy_to(c.x1 + 1);
             }
         }
-        behind = ahead;
     }
 
     // The segments (indices into order_bounds) whose bounds meet each run of 2^row_shift
@@ -652,8 +686,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.shown[1] = {};
     }
     Framebuffer& target = s.frame.back();
-    s.catch_up_back_buffer();
-    Snapshot& old = s.shown[s.back];
+    // Once caught up, the back buffer shows what the front one does.
+    const bool caught_up = s.plan_catch_up();
+    const Snapshot& old = s.shown[caught_up ? 1 - s.back : s.back];
     Snapshot now;
     now.valid = true;
     now.view = view;
@@ -701,6 +736,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
         s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
     } else {
+        if (caught_up) {
+            s.copy_catch_up(damage);
+        }
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
         // in priority order, clipped to it.
         const PixelView pixels = target.view();
