@@ -389,7 +389,7 @@ TEST_CASE("Bands cut by estimated work give the single-threaded picture, empty b
 TEST_CASE("A crowded scene with a few segments moving per frame equals a full redraw each frame") {
     // W7 in small: closed jagged polylines over each other, a few rotating per frame (some the
     // same as the frame before, so that this frame's damage overlaps the back buffer's
-    // catch-up), drawn incrementally on one and two threads.
+    // catch-up), now and then all of them, drawn incrementally on one and two threads.
     std::mt19937_64 rng(4711);
     df::DisplayFile file;
     const int segments = 150;
@@ -414,10 +414,14 @@ TEST_CASE("A crowded scene with a few segments moving per frame equals a full re
         df::Renderer renderer(df::RenderOptions{threads, df::Incremental::On});
         int incremental = 0;
         for (int frame = 0; frame < 50; ++frame) {
-            const int moving = 1 + static_cast<int>(rng() % 4);
+            // Now and then all move (a full redraw, with conservative bounds for the next
+            // frame's damage), else a few.
+            const bool all = frame % 10 == 4 || frame % 10 == 5;
+            const int moving = all ? segments : 1 + static_cast<int>(rng() % 4);
             for (int m = 0; m < moving; ++m) {
-                const int s = frame % 3 == 0 && m == 0 ? 1 + (frame * 7) % segments
-                                                       : 1 + static_cast<int>(rng() % segments);
+                const int s = all                        ? 1 + m
+                              : frame % 3 == 0 && m == 0 ? 1 + (frame * 7) % segments
+                                                         : 1 + static_cast<int>(rng() % segments);
                 file.set_transform(
                     s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360),
                                                      centres[static_cast<std::size_t>(s - 1)]));
@@ -428,6 +432,6 @@ TEST_CASE("A crowded scene with a few segments moving per frame equals a full re
             REQUIRE(renderer.render_frame(file, view) == expected);
             incremental += renderer.last_stats().full ? 0 : 1;
         }
-        CHECK(incremental > 40);
+        CHECK(incremental > 30);
     }
 }

@@ -234,6 +234,7 @@ struct Renderer::Impl {
         std::uint64_t contents_revision = 0;
         bool has_contents = false;
         pipeline::ContentBox contents;
+        bool exact = true; // bounds from a walk, else conservative ones (fill_loosely)
     };
 
     RenderOptions options;
@@ -264,24 +265,55 @@ struct Renderer::Impl {
         }
         e.raster_operation = pipeline::has_raster_operation(segment);
         e.revision = row.revision;
+        e.exact = true;
+    }
+
+    // The content box of the row's contents, cached by their revision.
+    static const pipeline::ContentBox& contents_of(CacheEntry& e, const DisplayFile& file,
+                                                   const Segment& row) {
+        if (!e.has_contents || e.contents_revision != row.contents_revision) {
+            e.contents = pipeline::content_box(file.view(row));
+            e.contents_revision = row.contents_revision;
+            e.has_contents = true;
+        }
+        return e.contents;
+    }
+
+    // Conservative bounds without a walk (exact ones where they cannot be had that way).
+    static void fill_loosely(CacheEntry& e, const DisplayFile& file,
+                             const pipeline::DeviceSpace& space, const View& view,
+                             const Segment& row) {
+        const pipeline::ContentBox& contents = contents_of(e, file, row);
+        const auto b = pipeline::conservative_bounds(
+            contents, space.window_to_device * row.attributes.transform, space);
+        if (!b) {
+            fill(e, file, space, view, row);
+            return;
+        }
+        e.bounds = *b;
+        if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
+            e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
+        }
+        e.raster_operation = contents.raster_operation;
+        e.revision = row.revision;
+        e.exact = false;
     }
 
     const CacheEntry& entry(const DisplayFile& file, const pipeline::DeviceSpace& space,
                             const View& view, const Segment& row) {
         use_view(view);
         CacheEntry& e = cache[row.name];
-        if (e.revision != row.revision) {
+        if (e.revision != row.revision || !e.exact) {
             fill(e, file, space, view, row);
         }
         return e;
     }
 
-    // Brings the cache up to date for the visible, non-empty rows, on the pool's threads when
-    // many are stale (an animation that moves every segment): bounding is a walk of each
-    // segment, and done on one thread it was the serial part that kept two threads from
-    // doubling a full frame's speed. The map's nodes are made first, on this thread, so that
-    // the workers only write into distinct entries. row_entries[i] is then row i's entry (none
-    // for an invisible or empty row).
+    // Brings the cache up to date for the visible, non-empty rows: exact bounds (a walk of each
+    // segment, on the pool's threads when many are stale) unless many changed, which get
+    // conservative ones without a walk (fill_loosely). The map's nodes are made first, on
+    // this thread, so that the workers only write into distinct entries. row_entries[i] is
+    // then row i's entry (none for an invisible or empty row).
     void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
                  std::span<const Segment> rows) {
         use_view(view);
@@ -305,9 +337,23 @@ struct Renderer::Impl {
             CacheEntry& e = *known;
             row_entries[i] = &e;
             if (e.revision != row.revision) {
+                changed.push_back({&row, &e});
+            } else if (!e.exact) {
                 stale.push_back({&row, &e});
             }
         }
+        // Many changed segments (an animation that moves them all) make a full redraw, whose
+        // bands only need conservative bounds, and the damage of the next frame too: those
+        // come without a walk. A few are bounded exactly, for a tight damage; so are the
+        // segments left with loose bounds that stayed as they were.
+        if (changed.size() >= 64) {
+            for (const auto& [row, e] : changed) {
+                fill_loosely(*e, file, space, view, *row);
+            }
+        } else {
+            stale.insert(stale.end(), changed.begin(), changed.end());
+        }
+        changed.clear();
         const unsigned threads = pool.threads();
         if (threads < 2 || stale.size() < 64) {
             for (const auto& [row, e] : stale) {
@@ -324,6 +370,7 @@ struct Renderer::Impl {
             }
         });
     }
+    std::vector<std::pair<const Segment*, CacheEntry*>> changed;
     std::vector<CacheEntry*> row_entries;
     // The cache entry of each row position's name the last time (node pointers of the map
     // stay valid until it is cleared).
@@ -605,16 +652,12 @@ struct Renderer::Impl {
         order_bounds.clear();
         for (const Segment* row : order) {
             CacheEntry& e = cache[row->name];
-            if (!e.has_contents || e.contents_revision != row->contents_revision) {
-                e.contents = pipeline::content_box(file.view(*row));
-                e.contents_revision = row->contents_revision;
-                e.has_contents = true;
-            }
-            whole = whole || e.contents.raster_operation;
+            const pipeline::ContentBox& contents = contents_of(e, file, *row);
+            whole = whole || contents.raster_operation;
             const auto b = pipeline::conservative_bounds(
-                e.contents, space.window_to_device * row->attributes.transform, space);
+                contents, space.window_to_device * row->attributes.transform, space);
             if (!b) {
-                if (e.revision != row->revision) {
+                if (e.revision != row->revision || !e.exact) {
                     fill(e, file, space, view, *row);
                 }
                 order_bounds.push_back(to_box(e.bounds));
