@@ -15,6 +15,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -562,84 +563,52 @@ struct Renderer::Impl {
         }
     }
 
-    // The segments (indices into order_bounds) whose bounds meet each run of 2^row_shift
-    // rows, so that a damaged rectangle tests only the segments of its rows instead of all
-    // (W7: 9 rectangles x 1,000 segments was ~220,000 instructions a frame). Compressed rows:
-    // the indices of run r are row_index[row_start[r] … row_start[r + 1]), rising.
-    static constexpr int row_shift = 6;
-    std::vector<std::uint32_t> row_start;
-    std::vector<std::uint32_t> row_index;
-    std::vector<std::uint32_t> seen; // per index: the last rectangle that listed it
-    std::uint32_t rectangle_serial = 0;
+    // order_bounds as four arrays (an empty box as one no rectangle meets), so that the test
+    // of every segment against a damaged rectangle is a loop the compiler vectorises.
+    std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
+    std::vector<std::uint32_t> hits;
 
-    void index_rows(int height) {
-        const int runs = (std::max(height, 1) - 1) / (1 << row_shift) + 1;
-        const auto runs_of = [&](const DeviceBox& b, int& first, int& last) {
-            if (b.empty() || b.y1 < 0 || b.y0 >= height) {
-                return false;
+    void split_bounds() {
+        const std::size_t n = order_bounds.size();
+        bounds_x0.resize(n);
+        bounds_y0.resize(n);
+        bounds_x1.resize(n);
+        bounds_y1.resize(n);
+        hits.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            DeviceBox b = order_bounds[k];
+            if (b.empty()) {
+                b = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
+                     std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
             }
-            first = std::max(b.y0, 0) >> row_shift;
-            last = std::min(b.y1, height - 1) >> row_shift;
-            return true;
-        };
-        row_start.assign(static_cast<std::size_t>(runs) + 1, 0);
-        for (const DeviceBox& b : order_bounds) {
-            int first = 0;
-            int last = 0;
-            if (runs_of(b, first, last)) {
-                for (int r = first; r <= last; ++r) {
-                    ++row_start[static_cast<std::size_t>(r) + 1];
-                }
-            }
+            bounds_x0[k] = b.x0;
+            bounds_y0[k] = b.y0;
+            bounds_x1[k] = b.x1;
+            bounds_y1[k] = b.y1;
         }
-        for (std::size_t r = 1; r < row_start.size(); ++r) {
-            row_start[r] += row_start[r - 1];
-        }
-        row_index.resize(row_start.back());
-        std::vector<std::uint32_t>& next = seen; // as the fill positions for now
-        next.assign(row_start.begin(), row_start.end() - 1);
-        for (std::size_t k = 0; k < order_bounds.size(); ++k) {
-            int first = 0;
-            int last = 0;
-            if (runs_of(order_bounds[k], first, last)) {
-                for (int r = first; r <= last; ++r) {
-                    row_index[next[static_cast<std::size_t>(r)]++] = static_cast<std::uint32_t>(k);
-                }
-            }
-        }
-        seen.assign(order_bounds.size(), 0);
-        rectangle_serial = 0;
     }
 
-    // The segments of order whose bounds meet d, in order.
+    // The segments of order whose bounds meet d (not empty), in order.
     void touching(const DeviceBox& d, std::span<const Segment* const> order,
                   std::vector<const Segment*>& out) {
         out.clear();
-        candidates.clear();
-        ++rectangle_serial;
-        const int runs = static_cast<int>(row_start.size()) - 1;
-        const int first = std::clamp(d.y0 >> row_shift, 0, runs - 1);
-        const int last = std::clamp(d.y1 >> row_shift, 0, runs - 1);
-        for (int r = first; r <= last; ++r) {
-            for (std::uint32_t i = row_start[static_cast<std::size_t>(r)];
-                 i < row_start[static_cast<std::size_t>(r) + 1]; ++i) {
-                const std::uint32_t k = row_index[i];
-                if (seen[k] == rectangle_serial) {
-                    continue;
-                }
-                seen[k] = rectangle_serial;
-                const DeviceBox& b = order_bounds[k];
-                if (b.x0 <= d.x1 && d.x0 <= b.x1 && b.y0 <= d.y1 && d.y0 <= b.y1) {
-                    candidates.push_back(k);
-                }
+        const std::size_t n = order.size();
+        const int* __restrict x0 = bounds_x0.data();
+        const int* __restrict y0 = bounds_y0.data();
+        const int* __restrict x1 = bounds_x1.data();
+        const int* __restrict y1 = bounds_y1.data();
+        std::uint32_t* __restrict hit = hits.data();
+        const int dx0 = d.x0, dy0 = d.y0, dx1 = d.x1, dy1 = d.y1;
+        for (std::size_t k = 0; k < n; ++k) {
+            hit[k] = static_cast<std::uint32_t>((x0[k] <= dx1) & (dx0 <= x1[k]) & (y0[k] <= dy1) &
+                                                (dy0 <= y1[k]));
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            if (hit[k]) {
+                out.push_back(order[k]);
             }
         }
-        std::sort(candidates.begin(), candidates.end());
-        for (const std::uint32_t k : candidates) {
-            out.push_back(order[k]);
-        }
     }
-    std::vector<std::uint32_t> candidates;
 
     // Conservative bounds of the segments in order (each from its cached content box under
     // its transform: no walk, which is what a full frame of moving segments would otherwise
@@ -787,7 +756,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*> touching;
-        s.index_rows(height);
+        s.split_bounds();
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
                 continue;
