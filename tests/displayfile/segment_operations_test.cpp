@@ -386,3 +386,38 @@ TEST_CASE("Every successful operation changes the revision; a failed one does no
     CHECK_THROWS_AS(file.create_segment(2), df::Error);
     CHECK(file.revision() == r);
 }
+
+TEST_CASE("The contents revision changes with a segment's instructions, not its attributes") {
+    df::DisplayFile file;
+    file.create_segment(1);
+    file.line({1, 1});
+    file.close_segment();
+    const auto contents = file.segment(1)->contents_revision;
+    const auto revision = file.segment(1)->revision;
+    file.set_transform(1, df::Transform2D::translate(3, 4));
+    file.set_priority(1, 0.5);
+    file.set_highlighting(1, df::Highlighting::On);
+    file.set_visibility(1, df::Visibility::Invisible);
+    file.rename_segment(1, 2);
+    CHECK(file.segment(2)->revision != revision);
+    CHECK(file.segment(2)->contents_revision == contents);
+    // Other segments' contents coming and going leave it alone too.
+    file.create_segment(3);
+    file.line({2, 2});
+    file.close_segment();
+    file.delete_segment(3);
+    CHECK(file.segment(2)->contents_revision == contents);
+    // New contents: a new segment, appending to segment 0, clearing it.
+    file.create_segment(4);
+    const auto empty = file.segment(4)->contents_revision;
+    CHECK(empty != contents);
+    file.line({5, 5});
+    CHECK(file.segment(4)->contents_revision != empty);
+    file.close_segment();
+    const auto zero = file.segment(df::unnamed_segment)->contents_revision;
+    file.line({6, 6});
+    const auto appended = file.segment(df::unnamed_segment)->contents_revision;
+    CHECK(appended != zero);
+    file.new_frame();
+    CHECK(file.segment(df::unnamed_segment)->contents_revision != appended);
+}
