@@ -3,6 +3,7 @@
 // so they equal df::render exactly; a picture with a flood or boundary fill (which depends on
 // the whole picture) is always drawn whole on one thread.
 #include "pipeline/bounds_sink.hpp"
+#include "pipeline/content_bounds.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
 #include "raster/canvas.hpp"
@@ -10,9 +11,11 @@
 #include <df/renderer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -161,17 +164,43 @@ struct Snapshot {
     bool valid = false;
     bool whole = false; // a segment holds a raster operation (the picture depends on all of it)
     View view;
-    std::vector<SegmentState> segments; // sorted by name
+    std::vector<SegmentState> segments; // in the display file's row order
 };
 
 // Adds to damage the old and new bounds of every segment that changed, appeared or went away
 // between two snapshots.
 void add_changes(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage) {
+    const std::size_t n = from.segments.size();
+    // Usually both list the same names in the same order (no segment created, deleted or
+    // renamed): then they are compared row by row, without sorting.
+    bool same_rows = n == to.segments.size();
+    for (std::size_t i = 0; same_rows && i < n; ++i) {
+        same_rows = from.segments[i].name == to.segments[i].name;
+    }
+    if (same_rows) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const SegmentState& a = from.segments[i];
+            const SegmentState& b = to.segments[i];
+            if (a.revision != b.revision) {
+                add_damage(damage, a.bounds);
+                add_damage(damage, b.bounds);
+            }
+        }
+        return;
+    }
+    // Otherwise merged by name.
+    const auto by_name = [](const SegmentState& a, const SegmentState& b) {
+        return a.name < b.name;
+    };
+    std::vector<SegmentState> old_states = from.segments;
+    std::vector<SegmentState> new_states = to.segments;
+    std::sort(old_states.begin(), old_states.end(), by_name);
+    std::sort(new_states.begin(), new_states.end(), by_name);
     std::size_t i = 0;
     std::size_t j = 0;
-    while (i < from.segments.size() || j < to.segments.size()) {
-        const SegmentState* a = i < from.segments.size() ? &from.segments[i] : nullptr;
-        const SegmentState* b = j < to.segments.size() ? &to.segments[j] : nullptr;
+    while (i < old_states.size() || j < new_states.size()) {
+        const SegmentState* a = i < old_states.size() ? &old_states[i] : nullptr;
+        const SegmentState* b = j < new_states.size() ? &new_states[j] : nullptr;
         if (a && (!b || a->name < b->name)) {
             add_damage(damage, a->bounds);
             ++i;
@@ -202,6 +231,11 @@ struct Renderer::Impl {
         std::uint64_t revision = 0;
         DeviceBounds bounds;
         bool raster_operation = false;
+        // The contents' world box, for bounds without a walk (valid for contents_revision).
+        std::uint64_t contents_revision = 0;
+        bool has_contents = false;
+        pipeline::ContentBox contents;
+        bool exact = true; // bounds from a walk, else conservative ones (fill_loosely)
     };
 
     RenderOptions options;
@@ -216,6 +250,7 @@ struct Renderer::Impl {
     void use_view(const View& view) {
         if (!cache_view || !(*cache_view == view)) {
             cache.clear();
+            by_row.clear();
             cache_view = view;
         }
     }
@@ -231,36 +266,95 @@ struct Renderer::Impl {
         }
         e.raster_operation = pipeline::has_raster_operation(segment);
         e.revision = row.revision;
+        e.exact = true;
+    }
+
+    // The content box of the row's contents, cached by their revision.
+    static const pipeline::ContentBox& contents_of(CacheEntry& e, const DisplayFile& file,
+                                                   const Segment& row) {
+        if (!e.has_contents || e.contents_revision != row.contents_revision) {
+            e.contents = pipeline::content_box(file.view(row));
+            e.contents_revision = row.contents_revision;
+            e.has_contents = true;
+        }
+        return e.contents;
+    }
+
+    // Conservative bounds without a walk (exact ones where they cannot be had that way).
+    static void fill_loosely(CacheEntry& e, const DisplayFile& file,
+                             const pipeline::DeviceSpace& space, const View& view,
+                             const Segment& row) {
+        const pipeline::ContentBox& contents = contents_of(e, file, row);
+        const auto b = pipeline::conservative_bounds(
+            contents, space.window_to_device * row.attributes.transform, space);
+        if (!b) {
+            fill(e, file, space, view, row);
+            return;
+        }
+        e.bounds = *b;
+        if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
+            e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
+        }
+        e.raster_operation = contents.raster_operation;
+        e.revision = row.revision;
+        e.exact = false;
     }
 
     const CacheEntry& entry(const DisplayFile& file, const pipeline::DeviceSpace& space,
                             const View& view, const Segment& row) {
         use_view(view);
         CacheEntry& e = cache[row.name];
-        if (e.revision != row.revision) {
+        if (e.revision != row.revision || !e.exact) {
             fill(e, file, space, view, row);
         }
         return e;
     }
 
-    // Brings the cache up to date for the visible, non-empty rows, on the pool's threads when
-    // many are stale (an animation that moves every segment): bounding is a walk of each
-    // segment, and done on one thread it was the serial part that kept two threads from
-    // doubling a full frame's speed. The map's nodes are made first, on this thread, so that
-    // the workers only write into distinct entries.
+    // Brings the cache up to date for the visible, non-empty rows: exact bounds (a walk of each
+    // segment, on the pool's threads when many are stale) unless many changed, which get
+    // conservative ones without a walk (fill_loosely). The map's nodes are made first, on
+    // this thread, so that the workers only write into distinct entries. row_entries[i] is
+    // then row i's entry (none for an invisible or empty row).
     void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
                  std::span<const Segment> rows) {
         use_view(view);
         stale.clear();
-        for (const Segment& row : rows) {
+        row_entries.assign(rows.size(), nullptr);
+        if (by_row.size() != rows.size()) {
+            by_row.assign(rows.size(), {0, nullptr});
+        }
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const Segment& row = rows[i];
             if (row.attributes.visibility != Visibility::Visible || row.size == 0) {
                 continue;
             }
-            CacheEntry& e = cache[row.name];
+            // The entry of the row found at this place last time, when it is the same name:
+            // no hashing for a display file whose table did not change.
+            auto& [name, known] = by_row[i];
+            if (known == nullptr || name != row.name) {
+                known = &cache[row.name];
+                name = row.name;
+            }
+            CacheEntry& e = *known;
+            row_entries[i] = &e;
             if (e.revision != row.revision) {
+                changed.push_back({&row, &e});
+            } else if (!e.exact) {
                 stale.push_back({&row, &e});
             }
         }
+        // Many changed segments (an animation that moves them all) make a full redraw, whose
+        // bands only need conservative bounds, and the damage of the next frame too: those
+        // come without a walk. A few are bounded exactly, for a tight damage; so are the
+        // segments left with loose bounds that stayed as they were.
+        if (changed.size() >= 64) {
+            for (const auto& [row, e] : changed) {
+                fill_loosely(*e, file, space, view, *row);
+            }
+        } else {
+            stale.insert(stale.end(), changed.begin(), changed.end());
+        }
+        changed.clear();
         const unsigned threads = pool.threads();
         if (threads < 2 || stale.size() < 64) {
             for (const auto& [row, e] : stale) {
@@ -277,11 +371,16 @@ struct Renderer::Impl {
             }
         });
     }
+    std::vector<std::pair<const Segment*, CacheEntry*>> changed;
+    std::vector<CacheEntry*> row_entries;
+    // The cache entry of each row position's name the last time (node pointers of the map
+    // stay valid until it is cleared).
+    std::vector<std::pair<SegmentName, CacheEntry*>> by_row;
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
-    // A full redraw. In parallel, the frame is cut into bands and each band draws only the
-    // segments whose cached bounds meet it (`bounds` runs parallel to `order`); the bands are
-    // taken by the threads from a shared counter, so a thread that finishes early takes more.
+    // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
+    // and each band draws only the segments whose bounds meet it (`bounds` runs parallel to
+    // `order`; conservative bounds will do); the threads take the bands from a shared counter.
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
                    std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
                    PixelView target, bool parallel) {
@@ -293,12 +392,12 @@ struct Renderer::Impl {
         const int height = target.height;
         stats.threads = parallel ? pool.threads() : 1;
         band_orders.resize(bands);
+        cut_bands(order, bounds, height, bands, parallel);
         std::atomic<std::size_t> walks{0};
         pool.run(bands, [&](unsigned band) {
             // Device rows [y0, y1] of this band; memory rows are filled with the background.
-            const int y0 = static_cast<int>(static_cast<long long>(height) * band / bands);
-            const int y1 =
-                static_cast<int>(static_cast<long long>(height) * (band + 1) / bands) - 1;
+            const int y0 = band_edges[band];
+            const int y1 = band_edges[band + 1] - 1;
             for (int y = y0; y <= y1; ++y) {
                 raster::fill_pixels(target.row(height - 1 - y), target.width, view.background.argb);
             }
@@ -325,64 +424,219 @@ struct Renderer::Impl {
         stats.segments_drawn = walks.load();
     }
 
-    // Bands per thread: more than one, so that uneven bands even out, and small enough (a
-    // 1920-pixel-wide band of 1080 / 8 rows is 1 MB) to stay in a core's cache while drawn.
-    static constexpr unsigned bands_per_thread = 4;
+    // One band per thread, cut by estimated work (cut_bands): every band edge costs a second
+    // walk of the segments across it and the clipped path for their lines across it. W6 on two
+    // threads, instructions of both threads per frame (callgrind; one thread: 12.6 M): 13.9 M
+    // with 1 band per thread, 15.6 M with 2, 19.0 M with 4 (the bands used to be 4 per thread,
+    // cut evenly, taken from a shared counter to even out uneven bands).
+    static constexpr unsigned bands_per_thread = 1;
     std::vector<std::vector<const Segment*>> band_orders;
+    std::vector<int> band_edges; // band b is device rows [band_edges[b], band_edges[b + 1])
+    std::vector<double> row_work;
+
+    // Cuts the rows into bands of about equal estimated work, so that few bands (each band
+    // edge costs a second walk of the segments across it and clipped lines) still keep the
+    // threads equally busy. A segment's work (its instructions and points) is spread evenly
+    // over the rows of its bounds, on top of a floor for clearing the rows.
+    void cut_bands(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
+                   int height, unsigned bands, bool balance) {
+        band_edges.assign(bands + 1, height);
+        band_edges[0] = 0;
+        constexpr int bin_rows = 8;
+        const int bins = (height + bin_rows - 1) / bin_rows;
+        if (!balance || bands < 2 || bins < 1) {
+            for (unsigned b = 0; b <= bands; ++b) {
+                band_edges[b] = static_cast<int>(static_cast<long long>(height) * b / bands);
+            }
+            return;
+        }
+        row_work.assign(static_cast<std::size_t>(bins) + 1, 0.0); // differences, then work
+        double total = 0.0;
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            const DeviceBox& box = bounds[i];
+            const int first = std::clamp(box.y0, 0, height - 1) / bin_rows;
+            const int last = std::clamp(box.y1, 0, height - 1) / bin_rows;
+            if (box.empty() || box.y1 < 0 || box.y0 >= height) {
+                continue;
+            }
+            // Instructions, points, and pixels for fills (a 64x64 box counts as a point).
+            const double work = 1.0 + static_cast<double>(order[i]->size) +
+                                0.5 * static_cast<double>(order[i]->values_size) +
+                                static_cast<double>(area(box)) / 4096.0;
+            const double per_bin = work / (last - first + 1);
+            row_work[static_cast<std::size_t>(first)] += per_bin;
+            row_work[static_cast<std::size_t>(last) + 1] -= per_bin;
+            total += work;
+        }
+        const double floor = 0.25 * (total > 0.0 ? total : 1.0) / bins;
+        double running = 0.0;
+        double density = 0.0;
+        for (int k = 0; k < bins; ++k) {
+            density += row_work[static_cast<std::size_t>(k)];
+            row_work[static_cast<std::size_t>(k)] = density + floor;
+            running += density + floor;
+        }
+        // Band b ends at the first bin where the running work passes b / bands of it all.
+        double sum = 0.0;
+        unsigned b = 1;
+        for (int k = 0; k < bins && b < bands; ++k) {
+            sum += row_work[static_cast<std::size_t>(k)];
+            while (b < bands && sum >= running * b / bands) {
+                band_edges[b++] = std::min(height, (k + 1) * bin_rows);
+            }
+        }
+    }
     std::vector<DeviceBox> order_bounds;
-    // Brings the back buffer (the frame before last) up to the front (the last frame) when
-    // that is cheap: where both pictures are of one view and no raster operation, they differ
-    // only inside the old and new bounds of the segments that changed between them, which are
-    // copied over. The next frame then redraws only what changed since the last one, instead
-    // of what changed in the last two: half the damage of a double-buffered animation, for
-    // the price of a copy.
-    void catch_up_back_buffer() {
-        Snapshot& behind = shown[back];
+    // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
+    // when that is cheap: where both pictures are of one view and no raster operation, they
+    // differ only inside the old and new bounds of the segments that changed between them
+    // (left in catch_up). The next frame then redraws only what changed since the last one,
+    // instead of what changed in the last two: half the damage of a double-buffered
+    // animation, for the price of a copy, which copy_catch_up makes once the frame's own
+    // damage is known (none for a full redraw; none inside what the frame redraws anyway).
+    bool plan_catch_up() {
+        const Snapshot& behind = shown[back];
         const Snapshot& ahead = shown[1 - back];
+        catch_up.clear();
         if (options.incremental != Incremental::On || !behind.valid || !ahead.valid ||
             behind.whole || ahead.whole || !(behind.view == ahead.view)) {
-            return;
+            return false;
         }
         const auto space = pipeline::device_space(ahead.view);
         if (!space) {
-            return;
+            return false;
         }
-        std::vector<DeviceBox> changed;
-        add_changes(behind, ahead, changed);
+        add_changes(behind, ahead, catch_up);
         long long changed_area = 0;
-        for (DeviceBox& d : changed) {
+        for (DeviceBox& d : catch_up) {
             d = intersect(d, space->clip_pixels);
             changed_area += area(d);
         }
-        const int width = frame.width();
-        const int height = frame.height();
-        if (changed_area * 2 > static_cast<long long>(width) * height) {
-            return; // as dear as a redraw
+        const long long frame_area = static_cast<long long>(frame.width()) * frame.height();
+        if (changed_area * 2 > frame_area) {
+            catch_up.clear();
+            return false; // as dear as a redraw
         }
+        return true;
+    }
+    std::vector<DeviceBox> catch_up;
+
+    // Copies the catch_up rectangles from the front buffer to the back, but for the parts of
+    // each row inside the damaged rectangles (at most 64), which are cleared and redrawn.
+    void copy_catch_up(std::span<const DeviceBox> damage) {
         const Framebuffer& from = frame.front();
         Framebuffer& to = frame.back();
-        for (const DeviceBox& d : changed) {
-            if (d.empty()) {
-                continue;
+        const int height = frame.height();
+        std::array<DeviceBox, 64> inside{}; // the damage within c
+        std::array<std::pair<int, int>, 64> covered{};
+        for (const DeviceBox& c : catch_up) {
+            std::size_t m = 0;
+            for (const DeviceBox& d : damage) {
+                const DeviceBox both = intersect(c, d);
+                if (!both.empty() && m < inside.size()) {
+                    inside[m++] = both;
+                }
             }
-            for (int y = d.y0; y <= d.y1; ++y) {
-                const std::ptrdiff_t offset = (height - 1 - y) * from.stride() + d.x0;
-                std::copy_n(from.data() + offset, d.x1 - d.x0 + 1, to.data() + offset);
+            for (int y = c.y0; y <= c.y1; ++y) {
+                std::size_t n = 0;
+                for (std::size_t k = 0; k < m; ++k) {
+                    if (inside[k].y0 <= y && y <= inside[k].y1) {
+                        covered[n++] = {inside[k].x0, inside[k].x1};
+                    }
+                }
+                if (n > 1) {
+                    std::sort(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(n));
+                }
+                const std::ptrdiff_t row = (height - 1 - y) * from.stride();
+                int x = c.x0;
+                const auto copy_to = [&](int end) { // [x, end)
+                    if (end > x) {
+                        std::copy_n(from.data() + row + x, end - x, to.data() + row + x);
+                    }
+                };
+                for (std::size_t k = 0; k < n; ++k) {
+                    copy_to(covered[k].first);
+                    x = std::max(x, covered[k].second + 1);
+                }
+                copy_to(c.x1 + 1);
             }
         }
-        behind = ahead;
     }
 
-    // The cached bounds of the segments in order (filling the cache where it is stale), and
-    // whether any holds a raster operation.
-    bool bounds_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
-                         const View& view, std::span<const Segment* const> order) {
+    // order_bounds as four arrays (an empty box as one no rectangle meets), so that the test
+    // of every segment against a damaged rectangle is a loop the compiler vectorises.
+    std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
+    std::vector<std::uint32_t> hits;
+
+    void split_bounds() {
+        const std::size_t n = order_bounds.size();
+        bounds_x0.resize(n);
+        bounds_y0.resize(n);
+        bounds_x1.resize(n);
+        bounds_y1.resize(n);
+        hits.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            DeviceBox b = order_bounds[k];
+            if (b.empty()) {
+                b = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
+                     std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+            }
+            bounds_x0[k] = b.x0;
+            bounds_y0[k] = b.y0;
+            bounds_x1[k] = b.x1;
+            bounds_y1[k] = b.y1;
+        }
+    }
+
+    // The segments of order whose bounds meet d (not empty), in order.
+    void touching(const DeviceBox& d, std::span<const Segment* const> order,
+                  std::vector<const Segment*>& out) {
+        out.clear();
+        const std::size_t n = order.size();
+        const int* __restrict x0 = bounds_x0.data();
+        const int* __restrict y0 = bounds_y0.data();
+        const int* __restrict x1 = bounds_x1.data();
+        const int* __restrict y1 = bounds_y1.data();
+        std::uint32_t* __restrict hit = hits.data();
+        const int dx0 = d.x0, dy0 = d.y0, dx1 = d.x1, dy1 = d.y1;
+        for (std::size_t k = 0; k < n; ++k) {
+            hit[k] = static_cast<std::uint32_t>((x0[k] <= dx1) & (dx0 <= x1[k]) & (y0[k] <= dy1) &
+                                                (dy0 <= y1[k]));
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            if (hit[k]) {
+                out.push_back(order[k]);
+            }
+        }
+    }
+
+    // Conservative bounds of the segments in order (each from its cached content box under
+    // its transform: no walk, which is what a full frame of moving segments would otherwise
+    // pay per segment before drawing), for culling them from bands; and whether any holds a
+    // raster operation. A segment whose box cannot be bounded that way is walked.
+    bool conservative_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                               const View& view, std::span<const Segment* const> order) {
+        use_view(view);
         bool whole = false;
         order_bounds.clear();
         for (const Segment* row : order) {
-            const CacheEntry& e = entry(file, space, view, *row);
-            order_bounds.push_back(to_box(e.bounds));
-            whole = whole || e.raster_operation;
+            CacheEntry& e = cache[row->name];
+            const pipeline::ContentBox& contents = contents_of(e, file, *row);
+            whole = whole || contents.raster_operation;
+            const auto b = pipeline::conservative_bounds(
+                contents, space.window_to_device * row->attributes.transform, space);
+            if (!b) {
+                if (e.revision != row->revision || !e.exact) {
+                    fill(e, file, space, view, *row);
+                }
+                order_bounds.push_back(to_box(e.bounds));
+                continue;
+            }
+            DeviceBox box = to_box(*b);
+            if (row->attributes.highlighting == Highlighting::On && !box.empty()) {
+                box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
+            }
+            order_bounds.push_back(box);
         }
         return whole;
     }
@@ -420,8 +674,7 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
         s.draw_full(file, view, *space, order, {}, target.view(), false);
         return;
     }
-    s.refresh(file, *space, view, file.segments());
-    const bool whole = s.bounds_in_order(file, *space, view, order);
+    const bool whole = s.conservative_in_order(file, *space, view, order);
     s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
 }
 
@@ -445,8 +698,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.shown[1] = {};
     }
     Framebuffer& target = s.frame.back();
-    s.catch_up_back_buffer();
-    Snapshot& old = s.shown[s.back];
+    // Once caught up, the back buffer shows what the front one does.
+    const bool caught_up = s.plan_catch_up();
+    const Snapshot& old = s.shown[caught_up ? 1 - s.back : s.back];
     Snapshot now;
     now.valid = true;
     now.view = view;
@@ -462,31 +716,20 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     bool whole = false;
     const std::span<const Segment> rows = file.segments();
     s.refresh(file, *space, view, rows);
-    now.segments.reserve(rows.size());
-    for (const Segment& row : rows) {
-        SegmentState state{row.name, row.revision, DeviceBox{}};
-        if (row.attributes.visibility == Visibility::Visible && row.size > 0) {
-            const Impl::CacheEntry& e = s.entry(file, *space, view, row);
-            state.bounds = to_box(e.bounds);
-            whole = whole || e.raster_operation;
+    now.segments.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        SegmentState& state = now.segments[i];
+        state = {rows[i].name, rows[i].revision, DeviceBox{}};
+        if (const Impl::CacheEntry* e = s.row_entries[i]) {
+            state.bounds = to_box(e->bounds);
+            whole = whole || e->raster_operation;
         }
-        now.segments.push_back(state);
     }
     now.whole = whole;
     // The bounds in drawing order, from the states above (order points into rows).
     s.order_bounds.clear();
     for (const Segment* row : order) {
         s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
-    }
-    // Usually sorted but for a short tail (segments created in name order, the unnamed segment
-    // 0 last): sort the tail and merge it in, linear time then.
-    const auto by_name = [](const SegmentState& a, const SegmentState& b) {
-        return a.name < b.name;
-    };
-    const auto tail = std::is_sorted_until(now.segments.begin(), now.segments.end(), by_name);
-    if (tail != now.segments.end()) {
-        std::sort(tail, now.segments.end(), by_name);
-        std::inplace_merge(now.segments.begin(), tail, now.segments.end(), by_name);
     }
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
@@ -505,25 +748,24 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
         s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
     } else {
+        if (caught_up) {
+            s.copy_catch_up(damage);
+        }
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
         // in priority order, clipped to it.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*> touching;
+        s.split_bounds();
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
                 continue;
             }
             for (int y = d.y0; y <= d.y1; ++y) {
-                std::fill_n(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
-                            view.background.argb);
+                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
+                                    view.background.argb);
             }
-            touching.clear();
-            for (std::size_t k = 0; k < order.size(); ++k) {
-                if (!intersect(s.order_bounds[k], d).empty()) {
-                    touching.push_back(order[k]);
-                }
-            }
+            s.touching(d, order, touching);
             pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
