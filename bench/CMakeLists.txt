@@ -29,6 +29,7 @@ if(CAIRO_FOUND AND TARGET SDL2::SDL2)
     race/pixel_scene.cpp)
   target_link_libraries(bench_race PRIVATE df::interpreter df_bench_workloads PkgConfig::CAIRO
                                            SDL2::SDL2 fmt::fmt)
+  target_include_directories(bench_race PRIVATE ${PROJECT_SOURCE_DIR}/interpreter/src)
   df_set_warnings(bench_race)
   # --check makes the smoke test a differential test of the whole pipeline: identical pixels to
   # the textbook baseline, within 0.5 % of Cairo's aliased fills, incremental W7 exact.

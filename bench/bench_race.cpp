@@ -30,6 +30,8 @@ using df::bench::WorkloadSize;
 
 constexpr std::string_view all_implementations[] = {"ours",  "ours-2t",  "textbook",
                                                     "cairo", "cairo-aa", "sdl2"};
+// Not run unless asked for: our one-thread frame laid out whole or always in bands.
+constexpr std::string_view layout_implementations[] = {"ours-whole", "ours-bands"};
 
 struct Options {
     int runs = 7;
@@ -48,6 +50,8 @@ void print_usage() {
         "  --only     workloads among W1 W1c W2 W3 W4o W4f W5c W5r W6 W7 (default all)\n"
         "  --impl     implementations among ours ours-2t textbook cairo cairo-aa sdl2 (default "
         "all)\n"
+        "             and ours-whole (the frame drawn whole), ours-bands (always in bands of\n"
+        "             $DF_BAND_ROWS rows): one-thread layouts to compare\n"
         "  --quick    the first 1 % of each workload (W6/W7: 100 objects): a smoke test\n"
         "  --check    exit 1 unless ours, ours-2t and textbook draw identical pixels, ours and "
         "cairo\n"
@@ -107,7 +111,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
         } else if (arg == "--impl" && has_value) {
             for (const std::string& name : split_commas(argv[++i])) {
                 if (std::find(std::begin(all_implementations), std::end(all_implementations),
-                              name) == std::end(all_implementations)) {
+                              name) == std::end(all_implementations) &&
+                    std::find(std::begin(layout_implementations), std::end(layout_implementations),
+                              name) == std::end(layout_implementations)) {
                     fmt::print(stderr, "bench_race: no implementation '{}'\n", name);
                     return std::nullopt;
                 }
@@ -135,6 +141,12 @@ std::unique_ptr<Painter> make_painter(std::string_view name) {
     }
     if (name == "ours-2t") {
         return df::bench::make_our_painter(2);
+    }
+    if (name == "ours-whole") {
+        return df::bench::make_our_layout_painter(df::bench::OurLayout::Whole);
+    }
+    if (name == "ours-bands") {
+        return df::bench::make_our_layout_painter(df::bench::OurLayout::Bands);
     }
     if (name == "textbook") {
         return df::bench::make_textbook_painter();

@@ -7,9 +7,14 @@
 // ("ours-2t"): df::Renderer::render on two threads for W1–W6, render_frame for W7.
 #include "race/painter.hpp"
 
+#include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
+
 #include <df/interpreter.hpp>
 #include <df/renderer.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <string>
 
 namespace df::bench {
@@ -91,10 +96,79 @@ private:
     std::optional<SceneState> state_;
 };
 
+// One thread, one way of laying the frame out, to compare them in one run: "ours-whole" clears
+// the frame and draws it whole (pipeline::draw_segments, the plain path); "ours-bands" always
+// draws it in bands of DF_BAND_ROWS rows (default: the library's), whatever the picture.
+class LayoutPainter final : public Painter {
+public:
+    explicit LayoutPainter(OurLayout layout) : layout_(layout), target_(frame_width, frame_height) {
+        view_.width = frame_width;
+        view_.height = frame_height;
+        if (const char* rows = std::getenv("DF_BAND_ROWS")) {
+            how_.band_rows = std::max(1, std::atoi(rows));
+        }
+        how_.banding = pipeline::Banding::Always;
+    }
+
+    std::string_view name() const override {
+        return layout_ == OurLayout::Whole ? "ours-whole" : "ours-bands";
+    }
+    bool supports(PrimitiveKind) const override { return true; }
+
+    void prepare(const Workload& workload) override {
+        view_.background = workload.background;
+        if (workload.kind == PrimitiveKind::Star) {
+            state_.emplace(workload);
+            file_ = record_scene(workload, *state_);
+        } else {
+            state_.reset();
+            file_ = record_primitives(workload);
+        }
+    }
+
+    void run() override {
+        if (state_) {
+            pose_scene(file_, *state_, state_->advance());
+        }
+        draw();
+    }
+    void redraw_scene() override { draw(); }
+
+    PictureView picture() const override {
+        return {target_.data(), target_.width(), target_.height(), target_.stride()};
+    }
+
+private:
+    void draw() {
+        const auto space = pipeline::device_space(view_);
+        const auto order = pipeline::drawing_order(file_);
+        const PixelView frame = target_.view();
+        const raster::DeviceBox all{0, 0, frame.width - 1, frame.height - 1};
+        if (layout_ == OurLayout::Whole) {
+            target_.clear(view_.background);
+            pipeline::draw_segments(file_, view_.background, *space, order, frame, all);
+        } else {
+            pipeline::draw_segments_banded(file_, view_.background, *space, order, frame, all,
+                                           how_);
+        }
+    }
+
+    OurLayout layout_;
+    pipeline::BandedDraw how_;
+    DisplayFile file_;
+    View view_;
+    Framebuffer target_;
+    std::optional<SceneState> state_;
+};
+
 } // namespace
 
 std::unique_ptr<Painter> make_our_painter(unsigned threads) {
     return std::make_unique<OurPainter>(threads);
+}
+
+std::unique_ptr<Painter> make_our_layout_painter(OurLayout layout) {
+    return std::make_unique<LayoutPainter>(layout);
 }
 
 } // namespace df::bench

@@ -47,6 +47,8 @@ public:
 
 // threads: 1 ("ours") or more ("ours-2t" for 2), see our_painter.cpp.
 std::unique_ptr<Painter> make_our_painter(unsigned threads);
+enum class OurLayout : std::uint8_t { Whole, Bands };
+std::unique_ptr<Painter> make_our_layout_painter(OurLayout layout);
 std::unique_ptr<Painter> make_textbook_painter();
 enum class CairoAntialias : std::uint8_t { None, Default };
 std::unique_ptr<Painter> make_cairo_painter(CairoAntialias antialias);

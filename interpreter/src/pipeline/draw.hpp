@@ -8,6 +8,7 @@
 #include <df/display_file.hpp>
 #include <df/framebuffer.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -23,6 +24,28 @@ enum class LinePath : std::uint8_t { Fast, Reference };
 void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
                    std::span<const Segment* const> order, PixelView frame,
                    const raster::DeviceBox& pixels, LinePath line_path = LinePath::Fast);
+
+// How draw_segments_banded lays a picture out.
+enum class Banding : std::uint8_t {
+    Auto,   // in bands unless the picture's first primitives each write few pixels
+    Always, // in bands whatever the picture (differential tests)
+};
+struct BandedDraw {
+    int band_rows = 64; // rows per band: 1920 x 64 pixels = 480 KiB, well inside a 2 MB L2
+    Banding banding = Banding::Auto;
+    // Auto: the probe's length in primitives, and the estimated pixels per primitive below
+    // which the picture is drawn directly (recording costs what a short line costs).
+    std::size_t probe = 256;
+    double work_threshold = 48.0;
+};
+
+// A whole picture on one thread: every row of frame is filled with background, then the
+// segments are drawn as draw_segments(file, background, space, order, frame, pixels) draws
+// them, the same pixels, but in horizontal bands of how.band_rows rows, each cleared and drawn
+// while it stays in the core's cache (see banded_sink.hpp).
+void draw_segments_banded(const DisplayFile& file, Color background, const DeviceSpace& space,
+                          std::span<const Segment* const> order, PixelView frame,
+                          const raster::DeviceBox& pixels, const BandedDraw& how = {});
 
 // True when the segment holds a flood or boundary fill (whose result depends on the whole
 // picture, so it cannot be drawn in parts).

@@ -2,18 +2,12 @@
 // state into the RasterSink, which hands device geometry to the rasterizers. Polygons are clipped
 // by Sutherland-Hodgman before they are filled; their outlines are the original edges drawn as
 // clipped lines (so the window's boundary never shows as an edge).
+#include "pipeline/banded_sink.hpp"
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "pipeline/raster_sink.hpp"
 #include "pipeline/segment_walker.hpp"
-
-#include "clip/sutherland_hodgman.hpp"
-#include "raster/conic.hpp"
-#include "raster/flood_fill.hpp"
-#include "raster/line.hpp"
-#include "raster/marker.hpp"
-#include "raster/scanline_fill.hpp"
-#include "raster/text.hpp"
 
 #include <df/interpreter.hpp>
 
@@ -25,189 +19,10 @@ namespace df {
 namespace pipeline {
 namespace {
 
-class RasterSink {
-public:
-    RasterSink(raster::Canvas& canvas, const clip::ClipRect& clip_rect, LinePath line_path)
-        : canvas_(canvas), lines_(canvas), clip_rect_(clip_rect), line_path_(line_path) {}
-
-    void pick_id(std::int32_t) {}
-
-    void polyline(std::span<const Point> points, raster::PolylineClosure closure,
-                  const raster::Stroke& stroke, int& phase) {
-        if (line_path_ == LinePath::Reference) {
-            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
-            return;
-        }
-        // The line instruction's case, where the per-line set-up is what counts.
-        if (points.size() == 2 && closure == raster::PolylineClosure::Open &&
-            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
-            lines_.line(points[0], points[1], stroke.color.argb, stroke.algorithm, phase);
-            return;
-        }
-        raster::stroke_polyline(canvas_, points, closure, stroke, phase);
-    }
-
-    void shape(std::span<const Point> points, raster::PolylineClosure closure,
-               const raster::Stroke& stroke) {
-        if (line_path_ == LinePath::Reference) {
-            int phase = 0;
-            raster::stroke_polyline_reference(canvas_, points, closure, stroke, phase);
-            return;
-        }
-        raster::stroke_shape(canvas_, points, closure, stroke);
-    }
-
-    void area(std::span<const Point> points, const AreaStyle& style) {
-        // An area whose box (with its outline) misses the canvas's clip box, as most do in a
-        // band of the frame, draws nothing there.
-        const double pad = style.outline ? style.outline->width + 2.0 : 2.0;
-        if (misses_clip(points, pad)) {
-            return;
-        }
-        if (style.paint) {
-            clip::clip_polygon(points, clip_rect_, clipped_, scratch_);
-            if (clipped_.size() >= 3) {
-                raster::fill_polygon(canvas_, std::span<const Point>(clipped_.points),
-                                     raster::FillRule::EvenOdd, *style.paint);
-            }
-        }
-        if (style.outline) {
-            int phase = 0;
-            raster::stroke_polyline(canvas_, points, raster::PolylineClosure::Closed,
-                                    *style.outline, phase);
-        }
-    }
-
-    void box(Point a, Point b, const raster::Paint& paint) {
-        raster::fill_rect(canvas_, a, b, paint);
-    }
-
-    void conic(const DeviceConic& c, ConicPart part, const AreaStyle& style,
-               const raster::Stroke& line, Filled filled) {
-        const std::optional<Color> outline = style.outline && style.outline->width == 1
-                                                 ? std::optional<Color>(style.outline->color)
-                                                 : std::nullopt;
-        switch (part) {
-        case ConicPart::Whole:
-            if (filled == Filled::No) {
-                if (c.circle) {
-                    raster::stroke_circle(canvas_, c.cx, c.cy, c.rx, line.color, line.width);
-                } else {
-                    raster::stroke_ellipse(canvas_, c.cx, c.cy, c.rx, c.ry, line.color, line.width);
-                }
-                return;
-            }
-            if (style.paint) {
-                if (c.circle) {
-                    raster::fill_circle(canvas_, c.cx, c.cy, c.rx, *style.paint, outline);
-                } else {
-                    raster::fill_ellipse(canvas_, c.cx, c.cy, c.rx, c.ry, *style.paint, outline);
-                }
-            }
-            if (style.outline && (!style.paint || !outline)) {
-                if (c.circle) {
-                    raster::stroke_circle(canvas_, c.cx, c.cy, c.rx, style.outline->color,
-                                          style.outline->width);
-                } else {
-                    raster::stroke_ellipse(canvas_, c.cx, c.cy, c.rx, c.ry, style.outline->color,
-                                           style.outline->width);
-                }
-            }
-            return;
-        case ConicPart::Arc:
-            if (c.circle) {
-                raster::stroke_arc(canvas_, c.cx, c.cy, c.rx, c.start, c.end, line.color,
-                                   line.width);
-            } else {
-                raster::stroke_elliptical_arc(canvas_, c.cx, c.cy, c.rx, c.ry, c.start, c.end,
-                                              line.color, line.width);
-            }
-            return;
-        case ConicPart::Sector:
-            if (style.paint) {
-                if (c.circle) {
-                    raster::fill_pie_slice(canvas_, c.cx, c.cy, c.rx, c.start, c.end, *style.paint,
-                                           outline);
-                } else {
-                    raster::fill_sector(canvas_, c.cx, c.cy, c.rx, c.ry, c.start, c.end,
-                                        *style.paint, outline);
-                }
-            }
-            if (style.outline && (!style.paint || !outline)) {
-                // A hollow (or wide-outlined) sector: the arc and the two radii.
-                const raster::Stroke& s = *style.outline;
-                const raster::ArcCoords ends =
-                    c.circle ? raster::stroke_arc(canvas_, c.cx, c.cy, c.rx, c.start, c.end,
-                                                  s.color, s.width)
-                             : raster::stroke_elliptical_arc(canvas_, c.cx, c.cy, c.rx, c.ry,
-                                                             c.start, c.end, s.color, s.width);
-                const Point centre{c.cx + 0.5, c.cy + 0.5};
-                const Point radii[3] = {{ends.xstart + 0.5, ends.ystart + 0.5},
-                                        centre,
-                                        {ends.xend + 0.5, ends.yend + 0.5}};
-                raster::Stroke solid = s;
-                solid.mask = 0xFFFF;
-                int phase = 0;
-                raster::stroke_polyline(canvas_, radii, raster::PolylineClosure::Open, solid,
-                                        phase);
-            }
-            return;
-        }
-    }
-
-    void dot(Point p, Color color) { canvas_.plot(pixel_of(p.x), pixel_of(p.y), color); }
-
-    void marker(Point p, MarkerType type, Color color) {
-        raster::draw_marker(canvas_, pixel_of(p.x), pixel_of(p.y), type, color);
-    }
-
-    void text(Point anchor, std::string_view chars, int scale, TextDirection direction,
-              Color color) {
-        raster::draw_text(canvas_, pixel_of(anchor.x), pixel_of(anchor.y), chars, scale, direction,
-                          color);
-    }
-
-    void flood(Point seed, const raster::Paint& paint) {
-        raster::flood_fill(canvas_, seed, paint, raster::Connectivity::Four);
-    }
-
-    void boundary(Point seed, Color border, const raster::Paint& paint) {
-        raster::boundary_fill(canvas_, seed, border, paint, raster::Connectivity::Four);
-    }
-
-private:
-    // Whether the box of the points, widened by pad, lies wholly beyond one side of the clip
-    // box (false for a point that is not finite: the rasterizers decide those).
-    bool misses_clip(std::span<const Point> points, double pad) const {
-        const raster::DeviceBox& clip = canvas_.clip();
-        double x0 = points.empty() ? 0.0 : points[0].x;
-        double x1 = x0;
-        double y0 = points.empty() ? 0.0 : points[0].y;
-        double y1 = y0;
-        for (const Point& p : points) {
-            if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-                return false;
-            }
-            x0 = std::min(x0, p.x);
-            x1 = std::max(x1, p.x);
-            y0 = std::min(y0, p.y);
-            y1 = std::max(y1, p.y);
-        }
-        return x1 + pad < clip.x0 || x0 - pad > clip.x1 + 1.0 || y1 + pad < clip.y0 ||
-               y0 - pad > clip.y1 + 1.0;
-    }
-
-    raster::Canvas& canvas_;
-    raster::OpaqueLines lines_;
-    clip::ClipRect clip_rect_;
-    LinePath line_path_;
-    clip::ClippedPolygon clipped_;
-    clip::ClippedPolygon scratch_;
-};
-
 // A highlighted segment is drawn as it is, then framed: a dashed light-magenta rectangle two
 // pixels outside its device bounds.
-void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
+template <class Sink>
+void draw_highlight(Sink& sink, const DeviceBounds& bounds) {
     if (bounds.empty()) {
         return;
     }
@@ -218,7 +33,7 @@ void draw_highlight(raster::Canvas& canvas, const DeviceBounds& bounds) {
     const Point frame[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
     const raster::Stroke stroke{colors::light_magenta, 0xF0F0, 1, LineAlgorithm::Bresenham};
     int phase = 0;
-    raster::stroke_polyline(canvas, frame, raster::PolylineClosure::Closed, stroke, phase);
+    sink.polyline(frame, raster::PolylineClosure::Closed, stroke, phase);
 }
 
 } // namespace
@@ -240,9 +55,34 @@ void draw_segments(const DisplayFile& file, Color background, const DeviceSpace&
         SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
         walker.walk();
         if (row->attributes.highlighting == Highlighting::On) {
-            draw_highlight(canvas, bounds_of(segment, to_device, space, background));
+            draw_highlight(sink, bounds_of(segment, to_device, space, background));
         }
     }
+}
+
+void draw_segments_banded(const DisplayFile& file, Color background, const DeviceSpace& space,
+                          std::span<const Segment* const> order, PixelView frame,
+                          const raster::DeviceBox& pixels, const BandedDraw& how) {
+    if (frame.width <= 0 || frame.height <= 0) {
+        return;
+    }
+    const raster::DeviceBox clip =
+        intersect(intersect(pixels, space.clip_pixels),
+                  raster::DeviceBox{0, 0, frame.width - 1, frame.height - 1});
+    BandedSink sink(frame, clip, space.clip_rect, background, how);
+    if (!clip.empty()) {
+        WalkBuffers buffers;
+        for (const Segment* row : order) {
+            const Transform2D to_device = space.window_to_device * row->attributes.transform;
+            const SegmentView segment = file.view(*row);
+            SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
+            walker.walk();
+            if (row->attributes.highlighting == Highlighting::On) {
+                draw_highlight(sink, bounds_of(segment, to_device, space, background));
+            }
+        }
+    }
+    sink.finish();
 }
 
 } // namespace pipeline
@@ -256,21 +96,26 @@ void render(const DisplayFile& file, const View& requested, Framebuffer& target)
 }
 
 void render(const DisplayFile& file, const View& view, PixelView target) {
-    // Fill the whole target with the background, then draw into the part the view covers.
-    for (int r = 0; r < target.height; ++r) {
-        std::fill_n(target.row(r), target.width, view.background.argb);
-    }
     View fitted = view;
     fitted.width = std::min(std::max(0, view.width), target.width);
     fitted.height = std::min(std::max(0, view.height), target.height);
     const auto space = pipeline::device_space(fitted);
     if (!space || fitted.width == 0 || fitted.height == 0) {
+        for (int r = 0; r < target.height; ++r) {
+            std::fill_n(target.row(r), target.width, view.background.argb);
+        }
         return;
+    }
+    // The target's pixels beside and below the view's frame get the background here; the
+    // frame's rows get it band by band, as they are drawn.
+    for (int r = 0; r < target.height; ++r) {
+        const int from = r < fitted.height ? fitted.width : 0;
+        std::fill_n(target.row(r) + from, target.width - from, view.background.argb);
     }
     // Device row 0 is the bottom row of the view's frame, the top-left part of target.
     const PixelView frame{target.pixels, fitted.width, fitted.height, target.stride};
     const auto order = pipeline::drawing_order(file);
-    pipeline::draw_segments(file, view.background, *space, order, frame, space->clip_pixels);
+    pipeline::draw_segments_banded(file, view.background, *space, order, frame, space->clip_pixels);
 }
 
 void render_range(const DisplayFile& file, const View& view, SegmentName name, std::size_t first,

@@ -285,13 +285,23 @@ struct Renderer::Impl {
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
                    std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
                    PixelView target, bool parallel) {
-        // One thread draws the frame whole: banding it for the cache was measured slower on
-        // W6 (3.2 ms whole, 3.9 ms in 4 bands, 5.9 ms in 16: a star crossing a band edge is
-        // walked again, and the walk, not the memory, is what a star costs).
-        const unsigned bands =
-            parallel && pool.threads() > 1 ? pool.threads() * bands_per_thread : 1;
+        // One thread draws the frame in bands of recorded geometry (draw_segments_banded: each
+        // segment walked once, each band cleared and drawn while it stays in the cache). Cutting
+        // the display file itself into bands was measured slower on W6 (3.2 ms whole, 3.9 ms in
+        // 4 bands, 5.9 ms in 16: a star crossing a band edge is walked again).
+        if (!parallel || pool.threads() <= 1) {
+            stats.threads = 1;
+            pipeline::draw_segments_banded(file, view.background, space, order, target,
+                                           DeviceBox{0, 0, target.width - 1, target.height - 1});
+            stats.full = true;
+            stats.damaged_rects = 0;
+            stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
+            stats.segments_drawn = order.size();
+            return;
+        }
+        const unsigned bands = pool.threads() * bands_per_thread;
         const int height = target.height;
-        stats.threads = parallel ? pool.threads() : 1;
+        stats.threads = pool.threads();
         band_orders.resize(bands);
         std::atomic<std::size_t> walks{0};
         pool.run(bands, [&](unsigned band) {
@@ -301,12 +311,6 @@ struct Renderer::Impl {
                 static_cast<int>(static_cast<long long>(height) * (band + 1) / bands) - 1;
             for (int y = y0; y <= y1; ++y) {
                 raster::fill_pixels(target.row(height - 1 - y), target.width, view.background.argb);
-            }
-            if (!parallel) {
-                pipeline::draw_segments(file, view.background, space, order, target,
-                                        DeviceBox{0, y0, target.width - 1, y1});
-                walks += order.size();
-                return;
             }
             std::vector<const Segment*>& mine = band_orders[band];
             mine.clear();

@@ -540,6 +540,56 @@ void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::ui
     }
 }
 
+// A small circle outline crossing the clip box's edge (a band of the frame) in an opaque color:
+// the octant walk, each of its four row images checked once against the clip rows (a band
+// skips most of them with one test) and then its two columns, straight to memory. Locals are
+// 64-bit so that the stores (uint32, which may alias int) do not force them to be reloaded.
+void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
+    const DeviceBox& clip = canvas.clip();
+    const i64 lo = i64{clip.y0} - cy;
+    const i64 hi = i64{clip.y1} - cy;
+    const i64 x_first = clip.x0;
+    const i64 x_last = clip.x1;
+    const i64 centre_x = cx;
+    const i64 centre_y = cy;
+    std::uint32_t* const bottom = canvas.row(0);
+    const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+    // Pixels cx - d and cx + d (once when d is 0) of device row cy + k, where visible.
+    const auto pair = [=](i64 k, i64 d) __attribute__((always_inline)) {
+        if (k < lo || k > hi) {
+            return;
+        }
+        std::uint32_t* const row = bottom - (centre_y + k) * stride;
+        const i64 a = centre_x - d;
+        const i64 b = centre_x + d;
+        if (a >= x_first && a <= x_last) {
+            row[a] = value;
+        }
+        if (d != 0 && b >= x_first && b <= x_last) {
+            row[b] = value;
+        }
+    };
+    if (r == 0) {
+        pair(0, 0);
+        return;
+    }
+    walk_circle_octant(
+        r, [&](int x, int y) __attribute__((always_inline)) {
+            if (x == 0) {
+                pair(y, 0);
+                pair(-y, 0);
+                pair(0, y);
+                return;
+            }
+            pair(y, x);
+            pair(-y, x);
+            if (x != y) {
+                pair(x, y);
+                pair(-x, y);
+            }
+        });
+}
+
 // A small ellipse outline wholly inside the clip box in an opaque color (4-way symmetry, each
 // pixel once). Captures by value: captured references would be reloaded after every store.
 void opaque_ellipse_outline_inside(Canvas& canvas, int cx, int cy, int rx, int ry,
@@ -561,9 +611,10 @@ void opaque_ellipse_outline_inside(Canvas& canvas, int cx, int cy, int rx, int r
     });
 }
 
-// A small conic wholly inside the clip box, filled: its rows straight to the canvas spans (whose
-// loop the compiler vectorises), in int, from the top row down, i.e. in memory order (about 10 %
-// faster than the walk's order on W4f).
+// A small conic (walkable) meeting the clip box, filled: its rows straight to the canvas spans
+// (whose loop the compiler vectorises), in int, from the top row down, i.e. in memory order
+// (about 10 % faster than the walk's order on W4f). Only the rows inside the clip box are
+// visited, so a band of the frame that a disc crosses costs the walk and its own rows.
 template <class Conic>
 void fill_inside(Canvas& canvas, int cx, int cy, const Conic& conic, const Paint& fill,
                  std::optional<Color> outline) {
@@ -575,15 +626,18 @@ void fill_inside(Canvas& canvas, int cx, int cy, const Conic& conic, const Paint
     };
     conic.walk_runs(collect);
     const int top = static_cast<int>(conic.top());
+    const DeviceBox& clip = canvas.clip();
+    const int first = static_cast<int>(std::min<i64>(top, i64{clip.y1} - cy));
+    const int last = static_cast<int>(std::max<i64>(-top, i64{clip.y0} - cy));
     if (!outline && !fill.patterned) {
         const Color color = fill.color;
-        for (int dy = top; dy >= -top; --dy) {
+        for (int dy = first; dy >= last; --dy) {
             const int right = rights[static_cast<std::size_t>(dy < 0 ? -dy : dy)];
             canvas.span(cy + dy, cx - right, cx + right, color);
         }
         return;
     }
-    for (int dy = top; dy >= -top; --dy) {
+    for (int dy = first; dy >= last; --dy) {
         const std::size_t row = static_cast<std::size_t>(dy < 0 ? -dy : dy);
         const int left = lefts[row];
         const int right = rights[row];
@@ -1168,18 +1222,7 @@ void stroke_circle(Canvas& canvas, int cx, int cy, int radius, Color color, int 
                                   [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
         }
     } else if (color.opaque()) {
-        // Crossing the clip box's edge: each pixel checked, but written straight to memory
-        // (by value: captured references would be reloaded after every store).
-        const DeviceBox box = clip;
-        std::uint32_t* const bottom = canvas.row(0);
-        const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
-        const std::uint32_t value = color.argb;
-        for_each_circle_pixel(cx, cy, static_cast<int>(r),
-                              [box, bottom, stride, value](int x, int y) {
-                                  if (box.contains(x, y)) {
-                                      bottom[x - static_cast<std::ptrdiff_t>(y) * stride] = value;
-                                  }
-                              });
+        opaque_circle_outline_clipped(canvas, cx, cy, static_cast<int>(r), color.argb);
     } else {
         for_each_circle_pixel(cx, cy, static_cast<int>(r),
                               [&](int x, int y) { canvas.plot(x, y, color); });
@@ -1197,7 +1240,7 @@ void fill_circle(Canvas& canvas, int cx, int cy, int radius, const Paint& fill,
         return;
     }
     const CircleConic conic{r};
-    if (conic.walkable() && box_inside(clip, i64{cx} - r, i64{cy} - r, i64{cx} + r, i64{cy} + r)) {
+    if (conic.walkable()) {
         fill_inside(canvas, cx, cy, conic, fill, outline);
         return;
     }
@@ -1250,7 +1293,7 @@ void fill_ellipse(Canvas& canvas, int cx, int cy, int rx, int ry, const Paint& f
         return;
     }
     const EllipseConic conic{a, b};
-    if (conic.walkable() && box_inside(clip, i64{cx} - a, i64{cy} - b, i64{cx} + a, i64{cy} + b)) {
+    if (conic.walkable()) {
         fill_inside(canvas, cx, cy, conic, fill, outline);
         return;
     }

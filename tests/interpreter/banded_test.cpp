@@ -1,0 +1,295 @@
+// draw_segments_banded (recorded geometry replayed band by band, each band cleared as it is
+// drawn) against the plain path: the frame cleared, then draw_segments on the whole of it.
+#include "pipeline/device_space.hpp"
+#include "pipeline/draw.hpp"
+
+#include <df/display_file.hpp>
+#include <df/framebuffer.hpp>
+#include <df/interpreter.hpp>
+#include <df/renderer.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+using df::Point;
+
+namespace {
+
+// Every primitive family with random attributes: patterned, wide and translucent strokes,
+// fill patterns, lines that run on the pattern from the pen, far points (beyond the lines' exact
+// range too), and now and then a flood or boundary fill (which reads the picture drawn so far).
+void random_segment(df::DisplayFile& file, std::mt19937_64& rng, int width, int height) {
+    const auto coordinate = [&](int extent) {
+        if (rng() % 40 == 0) {
+            const double far[] = {-1e9, 1e9, 1e15, -2e12, 3e5};
+            return far[rng() % 5];
+        }
+        return static_cast<double>(rng() % static_cast<unsigned>(extent + 60)) - 30 +
+               static_cast<double>(rng() % 4) * 0.25;
+    };
+    const auto point = [&] {
+        return Point{coordinate(width), coordinate(height)};
+    };
+    const auto colour = [&] {
+        const std::uint32_t alpha = rng() % 4 == 0 ? 0x80000000u : 0xFF000000u;
+        return df::Color{alpha | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+    };
+    const int n = 1 + static_cast<int>(rng() % 8);
+    for (int k = 0; k < n; ++k) {
+        switch (rng() % 6) {
+        case 0:
+            file.set_color(colour());
+            break;
+        case 1: {
+            const df::LineStyle styles[] = {df::LineStyle::Solid, df::LineStyle::Dotted,
+                                            df::LineStyle::Dashed, df::LineStyle::Center,
+                                            df::LineStyle::Pattern};
+            file.set_line_style(styles[rng() % 5], static_cast<std::uint16_t>(rng()));
+            break;
+        }
+        case 2:
+            file.set_line_width(rng() % 3 == 0 ? 1 + static_cast<std::uint32_t>(rng() % 5) : 1);
+            break;
+        case 3:
+            file.set_fill(static_cast<df::FillStyle>(rng() % 14), colour(), rng());
+            break;
+        case 4:
+            file.set_line_algorithm(rng() % 2 ? df::LineAlgorithm::Bresenham
+                                              : df::LineAlgorithm::Dda);
+            break;
+        default:
+            file.set_text_size(1 + static_cast<std::uint32_t>(rng() % 2));
+            file.set_text_direction(rng() % 2 ? df::TextDirection::Horizontal
+                                              : df::TextDirection::Vertical);
+            file.set_marker(static_cast<df::MarkerType>(rng() % 5));
+            break;
+        }
+        const double radius = static_cast<double>(rng() % 60);
+        switch (rng() % 22) {
+        case 0:
+        case 1:
+            file.line(point()); // from the pen: the pattern runs on
+            break;
+        case 2:
+            file.move(point());
+            file.line(point());
+            break;
+        case 3: {
+            const std::array<Point, 5> p{{point(), point(), point(), point(), point()}};
+            file.polyline(p);
+            break;
+        }
+        case 4:
+        case 5: {
+            std::vector<Point> p(3 + rng() % 6);
+            for (Point& q : p) {
+                q = point();
+            }
+            file.polygon(p);
+            break;
+        }
+        case 6:
+            file.rect(point(), point());
+            break;
+        case 7:
+            file.bar(point(), point());
+            break;
+        case 8:
+            file.circle(point(), radius);
+            break;
+        case 9:
+            file.fill_circle(point(), radius);
+            break;
+        case 10:
+            file.ellipse(point(), radius, static_cast<double>(rng() % 40));
+            break;
+        case 11:
+            file.fill_ellipse(point(), radius, static_cast<double>(rng() % 40));
+            break;
+        case 12:
+            file.arc(point(), radius, static_cast<double>(rng() % 360),
+                     static_cast<double>(rng() % 720));
+            break;
+        case 13:
+            file.pie_slice(point(), radius, static_cast<double>(rng() % 360),
+                           static_cast<double>(rng() % 360));
+            break;
+        case 14:
+            file.sector(point(), radius, static_cast<double>(rng() % 40),
+                        static_cast<double>(rng() % 360), static_cast<double>(rng() % 360));
+            break;
+        case 15: {
+            const std::array<Point, 4> p{{point(), point(), point(), point()}};
+            file.bezier(p);
+            break;
+        }
+        case 16:
+            file.text(point(), "band");
+            break;
+        case 17:
+            file.mark(point());
+            break;
+        case 18:
+            file.point(point());
+            break;
+        case 19:
+            file.hermite(point(), point(), point(), point());
+            break;
+        case 20:
+            if (rng() % 3 == 0) {
+                file.flood_fill(point());
+            }
+            break;
+        default:
+            if (rng() % 3 == 0) {
+                file.boundary_fill(point(), colour());
+            }
+            break;
+        }
+    }
+}
+
+df::DisplayFile random_file(std::mt19937_64& rng, int width, int height) {
+    df::DisplayFile file;
+    const int segments = 1 + static_cast<int>(rng() % 6);
+    for (int s = 1; s <= segments; ++s) {
+        const auto name = static_cast<df::SegmentName>(s);
+        file.create_segment(name);
+        random_segment(file, rng, width, height);
+        file.close_segment();
+        switch (rng() % 4) {
+        case 0:
+            file.set_transform(name, df::Transform2D::rotate_about(static_cast<double>(rng() % 360),
+                                                                   {width / 2.0, height / 2.0}));
+            break;
+        case 1:
+            file.set_transform(
+                name, df::Transform2D::scale_about(0.5 + static_cast<double>(rng() % 4) * 0.5, 1.5,
+                                                   {width / 3.0, height / 3.0}));
+            break;
+        default:
+            break;
+        }
+        if (rng() % 5 == 0) {
+            file.set_highlighting(name, df::Highlighting::On);
+        }
+        if (rng() % 3 == 0) {
+            file.set_priority(name, static_cast<double>(rng() % 3) * 0.5);
+        }
+    }
+    return file;
+}
+
+// The plain path: every row cleared, then the segments drawn on the whole clip box.
+df::Framebuffer whole(const df::DisplayFile& file, const df::View& view) {
+    df::Framebuffer frame(view.width, view.height, view.background);
+    const auto space = df::pipeline::device_space(view);
+    if (space) {
+        const auto order = df::pipeline::drawing_order(file);
+        df::pipeline::draw_segments(file, view.background, *space, order, frame.view(),
+                                    space->clip_pixels);
+    }
+    return frame;
+}
+
+df::Framebuffer banded(const df::DisplayFile& file, const df::View& view,
+                       const df::pipeline::BandedDraw& how) {
+    // Garbage first: every pixel must be written by the bands' clears or the drawing.
+    df::Framebuffer frame(view.width, view.height, df::Color{0x12345678});
+    const auto space = df::pipeline::device_space(view);
+    REQUIRE(space);
+    const auto order = df::pipeline::drawing_order(file);
+    df::pipeline::draw_segments_banded(file, view.background, *space, order, frame.view(),
+                                       space->clip_pixels, how);
+    return frame;
+}
+
+std::size_t differing(const df::Framebuffer& a, const df::Framebuffer& b) {
+    std::size_t n = 0;
+    for (int r = 0; r < a.height(); ++r) {
+        for (int x = 0; x < a.width(); ++x) {
+            n += a.at(x, r) != b.at(x, r);
+        }
+    }
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("A picture drawn in bands of recorded geometry equals the picture drawn whole") {
+    const std::uint64_t seed = 20261213;
+    std::mt19937_64 rng(seed);
+    for (int trial = 0; trial < 300; ++trial) {
+        CAPTURE(seed, trial);
+        const int width = 1 + static_cast<int>(rng() % 160);
+        const int height = 1 + static_cast<int>(rng() % 120);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+        if (rng() % 4 == 0) {
+            // A viewport inside the frame: the clip box is smaller than the bands' rows.
+            view.viewport = df::Box{width * 0.1, height * 0.2, width * 0.8, height * 0.9};
+            view.window = df::Box{0, 0, static_cast<double>(width), static_cast<double>(height)};
+        }
+        const df::DisplayFile file = random_file(rng, width, height);
+        const df::Framebuffer expected = whole(file, view);
+        for (const int rows : {1, 2, 7, 16, 64, 1000}) {
+            CAPTURE(width, height, rows);
+            df::pipeline::BandedDraw how;
+            how.band_rows = rows;
+            how.banding = df::pipeline::Banding::Always;
+            CHECK(differing(banded(file, view, how), expected) == 0);
+        }
+        df::pipeline::BandedDraw automatic;
+        automatic.band_rows = 1 + static_cast<int>(rng() % 40);
+        automatic.probe = rng() % 6;
+        CAPTURE(automatic.band_rows, automatic.probe);
+        CHECK(differing(banded(file, view, automatic), expected) == 0);
+        df::Framebuffer rendered;
+        df::render(file, view, rendered);
+        CHECK(differing(rendered, expected) == 0);
+    }
+}
+
+TEST_CASE("A recording that fills up is drawn and goes on, with the same pixels") {
+    // More primitives than one recording holds (2^17), in bands of 3 rows: several flushes.
+    df::DisplayFile file;
+    file.create_segment(1);
+    std::mt19937_64 rng(7);
+    for (int i = 0; i < 140000; ++i) {
+        file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        file.move({static_cast<double>(rng() % 64), static_cast<double>(rng() % 48)});
+        file.line({static_cast<double>(rng() % 64), static_cast<double>(rng() % 48)});
+    }
+    file.close_segment();
+    df::View view;
+    view.width = 64;
+    view.height = 48;
+    df::pipeline::BandedDraw how;
+    how.band_rows = 3;
+    how.banding = df::pipeline::Banding::Always;
+    CHECK(differing(banded(file, view, how), whole(file, view)) == 0);
+}
+
+TEST_CASE("The one-thread Renderer's banded full frame equals df::render") {
+    std::mt19937_64 rng(99);
+    for (int trial = 0; trial < 20; ++trial) {
+        CAPTURE(trial);
+        df::View view;
+        view.width = 50 + static_cast<int>(rng() % 300);
+        view.height = 40 + static_cast<int>(rng() % 300);
+        const df::DisplayFile file = random_file(rng, view.width, view.height);
+        df::Renderer renderer(df::RenderOptions{1, df::Incremental::Off});
+        df::Framebuffer a;
+        df::Framebuffer b;
+        renderer.render(file, view, a);
+        CHECK(differing(a, whole(file, view)) == 0);
+        df::render(file, view, b);
+        CHECK(differing(b, whole(file, view)) == 0);
+    }
+}
