@@ -276,6 +276,38 @@ TEST_CASE("A recording that fills up is drawn and goes on, with the same pixels"
     CHECK(differing(banded(file, view, how), whole(file, view)) == 0);
 }
 
+TEST_CASE("A picture sent to the direct path inside a segment goes on from the walk's state") {
+    // Patterned lines from the pen across the switch (after 32 instructions): the pen, the
+    // colour, the style and the pattern phase carry over to the direct walk.
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 20; ++trial) {
+        CAPTURE(trial);
+        df::DisplayFile file;
+        file.create_segment(1);
+        file.set_line_style(df::LineStyle::Pattern, static_cast<std::uint16_t>(rng()));
+        file.move({static_cast<double>(rng() % 90), static_cast<double>(rng() % 70)});
+        for (int i = 0; i < 120; ++i) {
+            if (rng() % 7 == 0) {
+                file.set_color(
+                    df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+            }
+            if (rng() % 11 == 0) {
+                file.set_line_width(1 + static_cast<std::uint32_t>(rng() % 3));
+            }
+            file.line({static_cast<double>(rng() % 90), static_cast<double>(rng() % 70)});
+        }
+        file.close_segment();
+        df::View view;
+        view.width = 90;
+        view.height = 70;
+        df::pipeline::BandedDraw how;
+        how.band_rows = 1 + static_cast<int>(rng() % 20);
+        how.probe = 1 + rng() % 40;
+        CAPTURE(how.band_rows, how.probe);
+        CHECK(differing(banded(file, view, how), whole(file, view)) == 0);
+    }
+}
+
 TEST_CASE("The one-thread Renderer's banded full frame equals df::render") {
     std::mt19937_64 rng(99);
     for (int trial = 0; trial < 20; ++trial) {

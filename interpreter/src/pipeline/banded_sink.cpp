@@ -32,8 +32,8 @@ struct Player {
     void operator()(const band_command::Shape& c) const {
         sink.shape(span_of(c.first, c.count), c.closure, c.stroke);
     }
-    void operator()(const band_command::Area& c) const {
-        sink.area(span_of(c.first, c.count), c.style);
+    void operator()(const band_command::ClippedFill& c) const {
+        sink.fill_clipped(span_of(c.first, c.count), c.paint);
     }
     void operator()(const band_command::Box& c) const { sink.box(c.a, c.b, c.paint); }
     void operator()(const band_command::Conic& c) const {
@@ -81,6 +81,13 @@ std::uint32_t BandedSink::keep_points(std::span<const Point> points) {
 }
 
 void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, Work work) {
+    if (direct_) {
+        // The second command of an area (its outline) after the probe ended on its first.
+        std::visit(Player{direct_sink_, points_.data(), chars_.data()}, command);
+        points_.clear();
+        chars_.clear();
+        return;
+    }
     const auto index = static_cast<std::uint32_t>(commands_.size());
     commands_.push_back(command);
     // bounds lie inside clip_, itself inside the frame: rows are non-negative.
@@ -92,7 +99,7 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
     if (how_.banding == Banding::Auto && probed_ < how_.probe) {
         const double w = bounds.x1 - bounds.x0 + 1.0;
         const double h = bounds.y1 - bounds.y0 + 1.0;
-        probe_work_ += work == Work::Fill ? w * h * 0.5 : work == Work::Stroke ? w + h : 1.0;
+        probe_work_ += work == Work::Fill ? w * h * 0.5 : work == Work::Outline ? w + h : 0.0;
         if (++probed_ == how_.probe) {
             probe_done();
             return;
@@ -176,7 +183,7 @@ void BandedSink::polyline(std::span<const Point> points, raster::PolylineClosure
     const std::uint32_t first = keep_points(points);
     record(band_command::Polyline{first, static_cast<std::uint32_t>(points.size()), closure, stroke,
                                   phase_in},
-           b, Work::Stroke);
+           b, Work::Line);
 }
 
 void BandedSink::shape(std::span<const Point> points, raster::PolylineClosure closure,
@@ -194,7 +201,7 @@ void BandedSink::shape(std::span<const Point> points, raster::PolylineClosure cl
     }
     const std::uint32_t first = keep_points(points);
     record(band_command::Shape{first, static_cast<std::uint32_t>(points.size()), closure, stroke},
-           b, Work::Stroke);
+           b, Work::Line);
 }
 
 void BandedSink::area(std::span<const Point> points, const AreaStyle& style) {
@@ -202,15 +209,36 @@ void BandedSink::area(std::span<const Point> points, const AreaStyle& style) {
         direct_sink_.area(points, style);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.area(points, style);
-    const DeviceBounds b = bounds.bounds();
-    if (b.empty()) {
+    // RasterSink::area's steps on the whole clip box, the clipping done once for all bands.
+    if (direct_sink_.area_misses(points, style)) {
         return;
     }
-    const std::uint32_t first = keep_points(points);
-    record(band_command::Area{first, static_cast<std::uint32_t>(points.size()), style}, b,
-           style.paint ? Work::Fill : Work::Stroke);
+    if (style.paint) {
+        const std::span<const Point> clipped = direct_sink_.clip_area(points);
+        if (clipped.size() >= 3) {
+            BoundsSink bounds(clip_);
+            bounds.area(clipped, AreaStyle{style.paint, std::nullopt});
+            const DeviceBounds b = bounds.bounds();
+            if (!b.empty()) {
+                const std::uint32_t first = keep_points(clipped);
+                record(band_command::ClippedFill{first, static_cast<std::uint32_t>(clipped.size()),
+                                                 *style.paint},
+                       b, Work::Fill);
+            }
+        }
+    }
+    if (style.outline) {
+        BoundsSink bounds(clip_);
+        int unused = 0;
+        bounds.polyline(points, raster::PolylineClosure::Closed, *style.outline, unused);
+        const DeviceBounds b = bounds.bounds();
+        if (!b.empty()) {
+            const std::uint32_t first = keep_points(points);
+            record(band_command::Polyline{first, static_cast<std::uint32_t>(points.size()),
+                                          raster::PolylineClosure::Closed, *style.outline, 0},
+                   b, Work::Line);
+        }
+    }
 }
 
 void BandedSink::box(Point a, Point b, const raster::Paint& paint) {
@@ -240,7 +268,7 @@ void BandedSink::conic(const DeviceConic& c, ConicPart part, const AreaStyle& st
         return;
     }
     record(band_command::Conic{c, part, filled, style, line}, b,
-           filled == Filled::Yes && style.paint ? Work::Fill : Work::Stroke);
+           filled == Filled::Yes && style.paint ? Work::Fill : Work::Outline);
 }
 
 void BandedSink::dot(Point p, Color color) {
@@ -254,7 +282,7 @@ void BandedSink::dot(Point p, Color color) {
     if (b.empty()) {
         return;
     }
-    record(band_command::Dot{p, color}, b, Work::Small);
+    record(band_command::Dot{p, color}, b, Work::Line);
 }
 
 void BandedSink::marker(Point p, MarkerType type, Color color) {
@@ -268,7 +296,7 @@ void BandedSink::marker(Point p, MarkerType type, Color color) {
     if (b.empty()) {
         return;
     }
-    record(band_command::Marker{p, type, color}, b, Work::Small);
+    record(band_command::Marker{p, type, color}, b, Work::Line);
 }
 
 void BandedSink::text(Point anchor, std::string_view chars, int scale, TextDirection direction,
@@ -287,7 +315,7 @@ void BandedSink::text(Point anchor, std::string_view chars, int scale, TextDirec
     chars_.insert(chars_.end(), chars.begin(), chars.end());
     record(band_command::Text{anchor, first, static_cast<std::uint32_t>(chars.size()), scale,
                               direction, color},
-           b, Work::Small);
+           b, Work::Line);
 }
 
 void BandedSink::flood(Point seed, const raster::Paint& paint) {

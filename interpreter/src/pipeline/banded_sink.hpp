@@ -37,10 +37,12 @@ struct Shape {
     raster::PolylineClosure closure;
     raster::Stroke stroke;
 };
-struct Area {
+// An area's interior, already clipped to the whole clip region (RasterSink::clip_area); its
+// outline is recorded as a closed Polyline from phase 0, as RasterSink::area draws it.
+struct ClippedFill {
     std::uint32_t first;
     std::uint32_t count;
-    AreaStyle style;
+    raster::Paint paint;
 };
 struct Box {
     Point a;
@@ -74,9 +76,9 @@ struct Text {
 
 } // namespace band_command
 
-using BandCommand =
-    std::variant<band_command::Polyline, band_command::Shape, band_command::Area, band_command::Box,
-                 band_command::Conic, band_command::Dot, band_command::Marker, band_command::Text>;
+using BandCommand = std::variant<band_command::Polyline, band_command::Shape,
+                                 band_command::ClippedFill, band_command::Box, band_command::Conic,
+                                 band_command::Dot, band_command::Marker, band_command::Text>;
 
 class BandedSink {
 public:
@@ -108,11 +110,17 @@ public:
     // Draws what is recorded (and clears the bands not yet cleared): the picture is complete.
     void finish();
 
-    // Whether the probe sent the picture to the direct path (for tests and benchmarks).
+    // Whether the probe sent the picture to the direct path; from then on the caller may walk
+    // straight into direct_sink() (drawing on the whole clip box), skipping this sink's calls.
     bool drawing_directly() const { return direct_; }
+    RasterSink& direct_sink() { return direct_sink_; }
 
 private:
-    enum class Work : std::uint8_t { Stroke, Fill, Small };
+    // What the probe counts of a command's pixels, from its box (w x h): a fill about half of
+    // the box, a conic outline w + h; lines, text and markers nothing, since they gain nothing
+    // from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows, W2 3.7x: their rows
+    // are scattered or few, and each band a line crosses clips it again).
+    enum class Work : std::uint8_t { Line, Outline, Fill };
 
     // Records the command if its bounds meet the clip box; work: what its pixel count is like.
     void record(const BandCommand& command, const DeviceBounds& bounds, Work work);

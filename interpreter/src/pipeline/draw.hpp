@@ -31,11 +31,11 @@ enum class Banding : std::uint8_t {
     Always, // in bands whatever the picture (differential tests)
 };
 struct BandedDraw {
-    int band_rows = 64; // rows per band: 1920 x 64 pixels = 480 KiB, well inside a 2 MB L2
+    int band_rows = 96; // rows per band: 1920 x 96 pixels = 720 KiB, inside a 2 MB L2
     Banding banding = Banding::Auto;
-    // Auto: the probe's length in primitives, and the estimated pixels per primitive below
-    // which the picture is drawn directly (recording costs what a short line costs).
-    std::size_t probe = 256;
+    // Auto: the probe's length in primitives, and the estimated fill or outline pixels per
+    // primitive below which the picture is drawn directly (see BandedSink::Work).
+    std::size_t probe = 16;
     double work_threshold = 48.0;
 };
 

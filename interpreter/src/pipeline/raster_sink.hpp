@@ -58,17 +58,13 @@ public:
     }
 
     void area(std::span<const Point> points, const AreaStyle& style) {
-        // An area whose box (with its outline) misses the canvas's clip box, as most do in a
-        // band of the frame, draws nothing there.
-        const double pad = style.outline ? style.outline->width + 2.0 : 2.0;
-        if (misses_clip(points, pad)) {
+        if (area_misses(points, style)) {
             return;
         }
         if (style.paint) {
-            clip::clip_polygon(points, clip_rect_, clipped_, scratch_);
-            if (clipped_.size() >= 3) {
-                raster::fill_polygon(canvas_, std::span<const Point>(clipped_.points),
-                                     raster::FillRule::EvenOdd, *style.paint);
+            const std::span<const Point> clipped = clip_area(points);
+            if (clipped.size() >= 3) {
+                fill_clipped(clipped, *style.paint);
             }
         }
         if (style.outline) {
@@ -76,6 +72,23 @@ public:
             raster::stroke_polyline(canvas_, points, raster::PolylineClosure::Closed,
                                     *style.outline, phase);
         }
+    }
+
+    // area() in its steps, for a caller that records them (BandedSink).
+    // Whether the area's box (with its outline) misses the canvas's clip box, as most do in a
+    // band of the frame: then it draws nothing there.
+    bool area_misses(std::span<const Point> points, const AreaStyle& style) const {
+        const double pad = style.outline ? style.outline->width + 2.0 : 2.0;
+        return misses_clip(points, pad);
+    }
+    // The polygon clipped to the whole clip region (valid until the next call).
+    std::span<const Point> clip_area(std::span<const Point> points) {
+        clip::clip_polygon(points, clip_rect_, clipped_, scratch_);
+        return clipped_.points;
+    }
+    // Fills a polygon clip_area() returned.
+    void fill_clipped(std::span<const Point> clipped, const raster::Paint& paint) {
+        raster::fill_polygon(canvas_, clipped, raster::FillRule::EvenOdd, paint);
     }
 
     void box(Point a, Point b, const raster::Paint& paint) {

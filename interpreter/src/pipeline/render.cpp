@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace df {
 
@@ -71,12 +72,35 @@ void draw_segments_banded(const DisplayFile& file, Color background, const Devic
                   raster::DeviceBox{0, 0, frame.width - 1, frame.height - 1});
     BandedSink sink(frame, clip, space.clip_rect, background, how);
     if (!clip.empty()) {
+        // Once the probe has sent the picture to the direct path, the walk goes straight into the
+        // RasterSink (resumed from the recording walker's state within a segment), so that a
+        // picture of short lines costs what draw_segments costs.
+        constexpr std::size_t chunk = 32; // instructions between looks at the probe's decision
         WalkBuffers buffers;
+        RasterSink& direct = sink.direct_sink();
         for (const Segment* row : order) {
             const Transform2D to_device = space.window_to_device * row->attributes.transform;
             const SegmentView segment = file.view(*row);
-            SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
-            walker.walk();
+            const std::size_t size = segment.instructions.size();
+            std::size_t done = 0;
+            std::optional<PlaybackState> state;
+            if (!sink.drawing_directly()) {
+                SegmentWalker walker(segment, to_device, background, space.clip_rect, sink,
+                                     buffers);
+                while (done < size && !sink.drawing_directly()) {
+                    walker.walk(done, done + chunk);
+                    done = std::min(size, done + chunk);
+                }
+                state = walker.playback();
+            }
+            if (done < size) {
+                SegmentWalker walker(segment, to_device, background, space.clip_rect, direct,
+                                     buffers);
+                if (state) {
+                    walker.resume(*state);
+                }
+                walker.walk(done, size);
+            }
             if (row->attributes.highlighting == Highlighting::On) {
                 draw_highlight(sink, bounds_of(segment, to_device, space, background));
             }
