@@ -108,8 +108,12 @@ public:
     // set by resume() (render_range: drawing what was added since the last frame).
     void walk(std::size_t first, std::size_t last) {
         last = std::min(last, view_.instructions.size());
-        for (std::size_t i = first; i < last; ++i) {
-            std::visit(*this, view_.instructions[i]);
+        if (first >= last) {
+            return;
+        }
+        // By pointers, as walk() does: an index would reload the view's data after every store.
+        for (const Instruction& instruction : view_.instructions.subspan(first, last - first)) {
+            std::visit(*this, instruction);
         }
     }
     void resume(const PlaybackState& playback) {
