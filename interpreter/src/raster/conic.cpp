@@ -541,9 +541,17 @@ void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::ui
 }
 
 // A small circle outline crossing the clip box's edge (a band of the frame) in an opaque color:
-// the octant walk, each of its four row images checked once against the clip rows (a band
-// skips most of them with one test) and then its two columns, straight to memory. Locals are
-// 64-bit so that the stores (uint32, which may alias int) do not force them to be reloaded.
+// the seed's octant walk, each of its four row images checked once against the clip rows and
+// then its two columns (unless the circle lies within the clip columns), straight to memory. Only
+// the part of the walk whose images can reach the clip rows runs: a band that misses row cy sees
+// the side rows cy ± x once x reaches its nearest row, and the cap rows cy ± y only while y is
+// within it, so the walk starts at the first x where either can be visible (its state computed
+// directly: y = round(sqrt(r² - x²)), p = (x + 1)² + y² - y - r²) and stops once y is below the
+// band's nearest row. Locals are 64-bit so that the stores (uint32, which may alias int) do not
+// force them to be reloaded.
+enum class ColumnCheck : std::uint8_t { No, Yes };
+
+template <ColumnCheck columns>
 void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
     const DeviceBox& clip = canvas.clip();
     const i64 lo = i64{clip.y0} - cy;
@@ -555,39 +563,84 @@ void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::u
     std::uint32_t* const bottom = canvas.row(0);
     const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
     // Pixels cx - d and cx + d (once when d is 0) of device row cy + k, where visible.
+    const auto rows = static_cast<std::uint64_t>(hi - lo);
     const auto pair = [=](i64 k, i64 d) __attribute__((always_inline)) {
-        if (k < lo || k > hi) {
-            return;
+        if (static_cast<std::uint64_t>(k - lo) > rows) {
+            return; // k < lo or k > hi
         }
         std::uint32_t* const row = bottom - (centre_y + k) * stride;
         const i64 a = centre_x - d;
         const i64 b = centre_x + d;
-        if (a >= x_first && a <= x_last) {
+        if (columns == ColumnCheck::No || (a >= x_first && a <= x_last)) {
             row[a] = value;
         }
-        if (d != 0 && b >= x_first && b <= x_last) {
+        if (d != 0 && (columns == ColumnCheck::No || (b >= x_first && b <= x_last))) {
             row[b] = value;
+        }
+    };
+    const auto visit = [&](i64 x, i64 y) __attribute__((always_inline)) {
+        if (x == 0) {
+            pair(y, 0);
+            pair(-y, 0);
+            pair(0, y);
+            return;
+        }
+        pair(y, x);
+        pair(-y, x);
+        if (x != y) {
+            pair(x, y);
+            pair(-x, y);
         }
     };
     if (r == 0) {
         pair(0, 0);
         return;
     }
-    walk_circle_octant(
-        r, [&](int x, int y) __attribute__((always_inline)) {
-            if (x == 0) {
-                pair(y, 0);
-                pair(-y, 0);
-                pair(0, y);
+    const i64 radius = r;
+    // The visible rows' distances from row cy: [near, reach].
+    const i64 near = lo > 0 ? lo : (hi < 0 ? -hi : 0);
+    const i64 reach = std::max(hi, -lo);
+    i64 x = 0;
+    i64 y = radius;
+    i64 p = 1 - radius;
+    if (near > 0) {
+        i64 start = near;
+        if (reach < radius) {
+            // The first x with round(sqrt(r² - x²)) <= reach.
+            start = std::min(start, ceil_sqrt(radius * radius - reach * reach - reach));
+        } else {
+            start = 0;
+        }
+        if (start > 0) {
+            const i64 d = radius * radius - start * start;
+            if (d < 0) {
                 return;
             }
-            pair(y, x);
-            pair(-y, x);
-            if (x != y) {
-                pair(x, y);
-                pair(-x, y);
+            x = start;
+            y = floor_sqrt(d);
+            if (d > y * y + y) {
+                ++y;
             }
-        });
+            if (x > y) {
+                return; // past the diagonal: the octant has nothing visible
+            }
+            p = (x + 1) * (x + 1) + y * y - y - radius * radius;
+        }
+    }
+    visit(x, y);
+    while (x < y) {
+        ++x;
+        if (p < 0) {
+            p += 2 * x + 1;
+        } else {
+            --y;
+            p += 2 * (x - y) + 1;
+        }
+        if (x > y || y < near) {
+            break; // the diagonal, or the cap rows below the band (the side rows cannot reach it)
+        }
+        visit(x, y);
+    }
 }
 
 // A small ellipse outline wholly inside the clip box in an opaque color (4-way symmetry, each
@@ -1222,7 +1275,14 @@ void stroke_circle(Canvas& canvas, int cx, int cy, int radius, Color color, int 
                                   [&](int x, int y) { canvas.plot_unchecked(x, y, color); });
         }
     } else if (color.opaque()) {
-        opaque_circle_outline_clipped(canvas, cx, cy, static_cast<int>(r), color.argb);
+        // Crossing the clip box's edge (a band of the frame, mostly, which only cuts rows).
+        if (i64{cx} - r >= clip.x0 && i64{cx} + r <= clip.x1) {
+            opaque_circle_outline_clipped<ColumnCheck::No>(canvas, cx, cy, static_cast<int>(r),
+                                                           color.argb);
+        } else {
+            opaque_circle_outline_clipped<ColumnCheck::Yes>(canvas, cx, cy, static_cast<int>(r),
+                                                            color.argb);
+        }
     } else {
         for_each_circle_pixel(cx, cy, static_cast<int>(r),
                               [&](int x, int y) { canvas.plot(x, y, color); });
