@@ -120,13 +120,14 @@ void BandedSink::probe_done() {
 
 void BandedSink::flush() {
     const int rows = how_.band_rows;
-    for (int b = 0; b < band_count_; ++b) {
+    // From the top band down and each band's rows from its top, so that the clear runs
+    // forwards through memory as a whole-frame clear does (device row 0 is the bottom row).
+    for (int b = band_count_ - 1; b >= 0; --b) {
         const int y0 = b * rows;
         const int y1 = std::min(frame_.height - 1, y0 + rows - 1);
         if (!cleared_) {
-            for (int y = y0; y <= y1; ++y) {
-                raster::fill_pixels(frame_.row(frame_.height - 1 - y), frame_.width,
-                                    background_.argb);
+            for (int r = frame_.height - 1 - y1; r <= frame_.height - 1 - y0; ++r) {
+                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
             }
         }
         std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];
