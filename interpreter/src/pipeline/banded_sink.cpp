@@ -113,7 +113,25 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
 
 void BandedSink::probe_done() {
     if (probe_work_ < how_.work_threshold * static_cast<double>(probed_)) {
-        flush();
+        // What is recorded is drawn on the whole clip box, in order, after the clear: as the
+        // direct path would have drawn it, without clipping the lines to each band (W6: 1.3 %
+        // of the frame's instructions when the probe's stars were replayed by bands).
+        if (!cleared_) {
+            for (int r = 0; r < frame_.height; ++r) {
+                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
+            }
+            cleared_ = true;
+        }
+        const Player player{direct_sink_, points_.data(), chars_.data()};
+        for (const BandCommand& command : commands_) {
+            std::visit(player, command);
+        }
+        for (std::vector<std::uint32_t>& list : bands_) {
+            list.clear();
+        }
+        commands_.clear();
+        points_.clear();
+        chars_.clear();
         direct_ = true;
     }
 }
