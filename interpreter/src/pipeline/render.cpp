@@ -1,7 +1,7 @@
 // render(): the visible segments in priority order, each walked from the default attribute
-// state into the RasterSink, which hands device geometry to the rasterizers. Polygons are clipped
-// by Sutherland-Hodgman before they are filled; their outlines are the original edges drawn as
-// clipped lines (so the window's boundary never shows as an edge).
+// state into a sink that hands device geometry to the rasterizers: draw_segments into the
+// RasterSink (raster_sink.hpp) on one clip box, draw_segments_banded into the BandedSink
+// (banded_sink.hpp), which replays it band by band. render() and render_frame() use the latter.
 #include "pipeline/banded_sink.hpp"
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
