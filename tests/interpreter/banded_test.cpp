@@ -256,6 +256,58 @@ TEST_CASE("A picture drawn in bands of recorded geometry equals the picture draw
     }
 }
 
+TEST_CASE("Bands of a range of rows draw those rows as the whole picture has them and leave "
+          "the other rows alone") {
+    // One thread's share of a frame drawn on several (the Renderer's bands).
+    const std::uint64_t seed = 20261214;
+    std::mt19937_64 rng(seed);
+    int compared = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        CAPTURE(seed, trial);
+        const int width = 1 + static_cast<int>(rng() % 120);
+        const int height = 1 + static_cast<int>(rng() % 100);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+        const df::DisplayFile file = random_file(rng, width, height);
+        // A flood or boundary fill depends on the clip box: such pictures are drawn whole.
+        bool raster_operation = false;
+        for (const df::Segment& row : file.segments()) {
+            raster_operation =
+                raster_operation || df::pipeline::has_raster_operation(file.view(row));
+        }
+        if (raster_operation) {
+            continue;
+        }
+        const df::Framebuffer expected = whole(file, view);
+        df::pipeline::BandedDraw how;
+        how.first_row = static_cast<int>(rng() % static_cast<unsigned>(height));
+        how.last_row = how.first_row + static_cast<int>(rng() % static_cast<unsigned>(height));
+        how.band_rows = 1 + static_cast<int>(rng() % 24);
+        how.banding = rng() % 2 ? df::pipeline::Banding::Always : df::pipeline::Banding::Auto;
+        CAPTURE(width, height, how.first_row, how.last_row, how.band_rows);
+        const df::Color garbage{0x12345678};
+        df::Framebuffer frame(width, height, garbage);
+        const auto space = df::pipeline::device_space(view);
+        REQUIRE(space);
+        const auto order = df::pipeline::drawing_order(file);
+        df::pipeline::draw_segments_banded(file, view.background, *space, order, frame.view(),
+                                           space->clip_pixels, how);
+        std::size_t wrong = 0;
+        for (int y = 0; y < height; ++y) { // device row y is memory row height - 1 - y
+            const bool drawn = y >= how.first_row && y <= how.last_row;
+            for (int x = 0; x < width; ++x) {
+                const std::uint32_t got = frame.at(x, height - 1 - y);
+                wrong += got != (drawn ? expected.at(x, height - 1 - y) : garbage.argb);
+            }
+        }
+        CHECK(wrong == 0);
+        ++compared;
+    }
+    CHECK(compared > 50);
+}
+
 TEST_CASE("A recording that fills up is drawn and goes on, with the same pixels") {
     // More primitives than one recording holds (2^17), in bands of 3 rows: several flushes.
     df::DisplayFile file;

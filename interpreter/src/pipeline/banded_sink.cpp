@@ -66,7 +66,9 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
       whole_(frame, clip), direct_sink_(whole_, clip_rect, LinePath::Fast),
       nowhere_(frame, raster::DeviceBox{0, 0, -1, -1}) {
     how_.band_rows = std::max(1, how_.band_rows);
-    band_count_ = frame.height <= 0 ? 0 : static_cast<int>((frame.height - 1) / how_.band_rows + 1);
+    first_row_ = std::max(0, how_.first_row);
+    last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
+    band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
     bands_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
@@ -90,9 +92,9 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
     }
     const auto index = static_cast<std::uint32_t>(commands_.size());
     commands_.push_back(command);
-    // bounds lie inside clip_, itself inside the frame: rows are non-negative.
-    const int first = bounds.y0 / how_.band_rows;
-    const int last = std::min(bounds.y1 / how_.band_rows, band_count_ - 1);
+    // bounds lie inside clip_, itself inside the rows drawn: band offsets are non-negative.
+    const int first = (bounds.y0 - first_row_) / how_.band_rows;
+    const int last = std::min((bounds.y1 - first_row_) / how_.band_rows, band_count_ - 1);
     for (int b = first; b <= last; ++b) {
         bands_[static_cast<std::size_t>(b)].push_back(index);
     }
@@ -117,7 +119,7 @@ void BandedSink::probe_done() {
         // direct path would have drawn it, without clipping the lines to each band (W6: 1.3 %
         // of the frame's instructions when the probe's stars were replayed by bands).
         if (!cleared_) {
-            for (int r = 0; r < frame_.height; ++r) {
+            for (int r = frame_.height - 1 - last_row_; r <= frame_.height - 1 - first_row_; ++r) {
                 raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
             }
             cleared_ = true;
@@ -141,8 +143,8 @@ void BandedSink::flush() {
     // From the top band down and each band's rows from its top, so that the clear runs
     // forwards through memory as a whole-frame clear does (device row 0 is the bottom row).
     for (int b = band_count_ - 1; b >= 0; --b) {
-        const int y0 = b * rows;
-        const int y1 = std::min(frame_.height - 1, y0 + rows - 1);
+        const int y0 = first_row_ + b * rows;
+        const int y1 = std::min(last_row_, y0 + rows - 1);
         if (!cleared_) {
             for (int r = frame_.height - 1 - y1; r <= frame_.height - 1 - y0; ++r) {
                 raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);

@@ -133,6 +133,8 @@ private:
     clip::ClipRect clip_rect_;
     Color background_;
     BandedDraw how_;
+    int first_row_ = 0; // the device rows cleared and drawn
+    int last_row_ = -1;
     int band_count_ = 1;
     bool cleared_ = false;
     bool direct_ = false;

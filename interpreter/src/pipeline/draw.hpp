@@ -37,12 +37,18 @@ struct BandedDraw {
     // primitive below which the picture is drawn directly (see BandedSink::Work).
     std::size_t probe = 16;
     double work_threshold = 48.0;
+    // The device rows [first_row, last_row] that are cleared and drawn (the frame's other rows
+    // are left as they are): one thread's band of a frame drawn on several. last_row < 0: every
+    // row of the frame.
+    int first_row = 0;
+    int last_row = -1;
 };
 
-// A whole picture on one thread: every row of frame is filled with background, then the
-// segments are drawn as draw_segments(file, background, space, order, frame, pixels) draws
-// them, the same pixels, but in horizontal bands of how.band_rows rows, each cleared and drawn
-// while it stays in the core's cache (see banded_sink.hpp).
+// A whole picture (or the rows how.first_row … how.last_row of it) on one thread: every row
+// of frame (of those rows) is filled with background, then the segments are drawn as
+// draw_segments(file, background, space, order, frame, pixels ∩ those rows) draws them, the
+// same pixels, but in horizontal bands of how.band_rows rows, each cleared and drawn while it
+// stays in the core's cache (see banded_sink.hpp).
 void draw_segments_banded(const DisplayFile& file, Color background, const DeviceSpace& space,
                           std::span<const Segment* const> order, PixelView frame,
                           const raster::DeviceBox& pixels, const BandedDraw& how = {});

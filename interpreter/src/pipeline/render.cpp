@@ -67,9 +67,15 @@ void draw_segments_banded(const DisplayFile& file, Color background, const Devic
     if (frame.width <= 0 || frame.height <= 0) {
         return;
     }
+    const int first_row = std::max(0, how.first_row);
+    const int last_row =
+        how.last_row < 0 ? frame.height - 1 : std::min(how.last_row, frame.height - 1);
+    if (first_row > last_row) {
+        return;
+    }
     const raster::DeviceBox clip =
         intersect(intersect(pixels, space.clip_pixels),
-                  raster::DeviceBox{0, 0, frame.width - 1, frame.height - 1});
+                  raster::DeviceBox{0, first_row, frame.width - 1, last_row});
     BandedSink sink(frame, clip, space.clip_rect, background, how);
     if (!clip.empty()) {
         // Once the probe has sent the picture to the direct path, the walk goes straight into the

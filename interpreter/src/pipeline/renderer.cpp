@@ -408,9 +408,6 @@ struct Renderer::Impl {
             // Device rows [y0, y1] of this band; memory rows are filled with the background.
             const int y0 = band_edges[band];
             const int y1 = band_edges[band + 1] - 1;
-            for (int y = y0; y <= y1; ++y) {
-                raster::fill_pixels(target.row(height - 1 - y), target.width, view.background.argb);
-            }
             std::vector<const Segment*>& mine = band_orders[band];
             mine.clear();
             for (std::size_t i = 0; i < order.size(); ++i) {
@@ -418,8 +415,16 @@ struct Renderer::Impl {
                     mine.push_back(order[i]);
                 }
             }
-            pipeline::draw_segments(file, view.background, space, mine, target,
-                                    DeviceBox{0, y0, target.width - 1, y1});
+            // Each thread's band is drawn as one thread draws a frame: in bands of recorded
+            // geometry that stay in its core's cache when the picture is fill-heavy (W5r on two
+            // threads 3.1-3.4 us a rectangle with the band drawn whole, as with one thread).
+            pipeline::BandedDraw rows;
+            rows.first_row = y0;
+            rows.last_row = y1;
+            if (y0 <= y1) {
+                pipeline::draw_segments_banded(file, view.background, space, mine, target,
+                                               DeviceBox{0, y0, target.width - 1, y1}, rows);
+            }
             walks += mine.size();
         });
         stats.full = true;
