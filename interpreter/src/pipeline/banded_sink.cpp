@@ -194,10 +194,10 @@ void BandedSink::polyline(std::span<const Point> points, raster::PolylineClosure
     } else {
         raster::stroke_polyline(nowhere_, points, closure, stroke, phase);
     }
-    BoundsSink bounds(clip_);
-    int unused = 0;
-    bounds.polyline(points, closure, stroke, unused);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b = bounded([&](BoundsSink& sink) {
+        int unused = 0;
+        sink.polyline(points, closure, stroke, unused);
+    });
     if (b.empty()) {
         return;
     }
@@ -213,10 +213,10 @@ void BandedSink::shape(std::span<const Point> points, raster::PolylineClosure cl
         direct_sink_.shape(points, closure, stroke);
         return;
     }
-    BoundsSink bounds(clip_);
-    int unused = 0;
-    bounds.polyline(points, closure, stroke, unused);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b = bounded([&](BoundsSink& sink) {
+        int unused = 0;
+        sink.polyline(points, closure, stroke, unused);
+    });
     if (b.empty()) {
         return;
     }
@@ -237,9 +237,9 @@ void BandedSink::area(std::span<const Point> points, const AreaStyle& style) {
     if (style.paint) {
         const std::span<const Point> clipped = direct_sink_.clip_area(points);
         if (clipped.size() >= 3) {
-            BoundsSink bounds(clip_);
-            bounds.area(clipped, AreaStyle{style.paint, std::nullopt});
-            const DeviceBounds b = bounds.bounds();
+            const DeviceBounds b = bounded([&](BoundsSink& sink) {
+                sink.area(clipped, AreaStyle{style.paint, std::nullopt});
+            });
             if (!b.empty()) {
                 const std::uint32_t first = keep_points(clipped);
                 record(band_command::ClippedFill{first, static_cast<std::uint32_t>(clipped.size()),
@@ -249,10 +249,10 @@ void BandedSink::area(std::span<const Point> points, const AreaStyle& style) {
         }
     }
     if (style.outline) {
-        BoundsSink bounds(clip_);
-        int unused = 0;
-        bounds.polyline(points, raster::PolylineClosure::Closed, *style.outline, unused);
-        const DeviceBounds b = bounds.bounds();
+        const DeviceBounds b = bounded([&](BoundsSink& sink) {
+            int unused = 0;
+            sink.polyline(points, raster::PolylineClosure::Closed, *style.outline, unused);
+        });
         if (!b.empty()) {
             const std::uint32_t first = keep_points(points);
             record(band_command::Polyline{first, static_cast<std::uint32_t>(points.size()),
@@ -267,9 +267,7 @@ void BandedSink::box(Point a, Point b, const raster::Paint& paint) {
         direct_sink_.box(a, b, paint);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.box(a, b, paint);
-    const DeviceBounds box = bounds.bounds();
+    const DeviceBounds box = bounded([&](BoundsSink& sink) { sink.box(a, b, paint); });
     if (box.empty()) {
         return;
     }
@@ -282,9 +280,8 @@ void BandedSink::conic(const DeviceConic& c, ConicPart part, const AreaStyle& st
         direct_sink_.conic(c, part, style, line, filled);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.conic(c, part, style, line, filled);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b =
+        bounded([&](BoundsSink& sink) { sink.conic(c, part, style, line, filled); });
     if (b.empty()) {
         return;
     }
@@ -297,9 +294,7 @@ void BandedSink::dot(Point p, Color color) {
         direct_sink_.dot(p, color);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.dot(p, color);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b = bounded([&](BoundsSink& sink) { sink.dot(p, color); });
     if (b.empty()) {
         return;
     }
@@ -311,9 +306,7 @@ void BandedSink::marker(Point p, MarkerType type, Color color) {
         direct_sink_.marker(p, type, color);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.marker(p, type, color);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b = bounded([&](BoundsSink& sink) { sink.marker(p, type, color); });
     if (b.empty()) {
         return;
     }
@@ -326,9 +319,8 @@ void BandedSink::text(Point anchor, std::string_view chars, int scale, TextDirec
         direct_sink_.text(anchor, chars, scale, direction, color);
         return;
     }
-    BoundsSink bounds(clip_);
-    bounds.text(anchor, chars, scale, direction, color);
-    const DeviceBounds b = bounds.bounds();
+    const DeviceBounds b =
+        bounded([&](BoundsSink& sink) { sink.text(anchor, chars, scale, direction, color); });
     if (b.empty()) {
         return;
     }

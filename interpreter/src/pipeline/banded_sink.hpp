@@ -10,6 +10,7 @@
 // lines, small stars: walk-bound, not cache-bound) is drawn directly after that probe.
 #pragma once
 
+#include "pipeline/bounds_sink.hpp"
 #include "pipeline/draw.hpp"
 #include "pipeline/raster_sink.hpp"
 #include "pipeline/segment_walker.hpp"
@@ -116,6 +117,13 @@ public:
     RasterSink& direct_sink() { return direct_sink_; }
 
 private:
+    // The device bounds, within the clip box, of what one sink call would draw.
+    template <class Call>
+    DeviceBounds bounded(Call&& call) const {
+        BoundsSink bounds(clip_);
+        call(bounds);
+        return bounds.bounds();
+    }
     // What the probe counts of a command's pixels, from its box (w x h): a fill about half of
     // the box, a conic outline w + h; lines, text and markers nothing, since they gain nothing
     // from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows, W2 3.7x: their rows

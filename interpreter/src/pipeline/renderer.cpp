@@ -402,7 +402,7 @@ struct Renderer::Impl {
         const int height = target.height;
         stats.threads = pool.threads();
         band_orders.resize(bands);
-        cut_bands(order, bounds, height, bands, parallel);
+        cut_bands(order, bounds, height, bands);
         std::atomic<std::size_t> walks{0};
         pool.run(bands, [&](unsigned band) {
             // Device rows [y0, y1] of this band; memory rows are filled with the background.
@@ -448,12 +448,12 @@ struct Renderer::Impl {
     // threads equally busy. A segment's work (its instructions and points) is spread evenly
     // over the rows of its bounds, on top of a floor for clearing the rows.
     void cut_bands(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
-                   int height, unsigned bands, bool balance) {
+                   int height, unsigned bands) {
         band_edges.assign(bands + 1, height);
         band_edges[0] = 0;
         constexpr int bin_rows = 8;
         const int bins = (height + bin_rows - 1) / bin_rows;
-        if (!balance || bands < 2 || bins < 1) {
+        if (bands < 2 || bins < 1) {
             for (unsigned b = 0; b <= bands; ++b) {
                 band_edges[b] = static_cast<int>(static_cast<long long>(height) * b / bands);
             }
