@@ -25,6 +25,15 @@ void draw_segments(const DisplayFile& file, Color background, const DeviceSpace&
                    std::span<const Segment* const> order, PixelView frame,
                    const raster::DeviceBox& pixels, LinePath line_path = LinePath::Fast);
 
+struct LineArt;
+
+// draw_segments, where a segment whose art[i] (parallel to order) is not null is drawn from that
+// recording of its device geometry (line_art.hpp: the same pixels) instead of being walked. The
+// recording must be of the segment as it is, in this device space, and not highlighted.
+void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
+                   std::span<const Segment* const> order, std::span<const LineArt* const> art,
+                   PixelView frame, const raster::DeviceBox& pixels);
+
 // How draw_segments_banded lays a picture out.
 enum class Banding : std::uint8_t {
     Auto,   // in bands unless the picture's first primitives each write few pixels

@@ -6,6 +6,7 @@
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "pipeline/line_art.hpp"
 #include "pipeline/raster_sink.hpp"
 #include "pipeline/segment_walker.hpp"
 
@@ -37,11 +38,10 @@ void draw_highlight(Sink& sink, const DeviceBounds& bounds) {
     sink.polyline(frame, raster::PolylineClosure::Closed, stroke, phase);
 }
 
-} // namespace
-
-void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
-                   std::span<const Segment* const> order, PixelView frame,
-                   const raster::DeviceBox& pixels, LinePath line_path) {
+// draw_segments: each segment walked into one RasterSink, or drawn from its recording.
+void draw_segments_from(const DisplayFile& file, Color background, const DeviceSpace& space,
+                        std::span<const Segment* const> order, std::span<const LineArt* const> art,
+                        PixelView frame, const raster::DeviceBox& pixels, LinePath line_path) {
     raster::Canvas canvas(frame, intersect(pixels, space.clip_pixels));
     if (canvas.clip().empty()) {
         return;
@@ -50,7 +50,12 @@ void draw_segments(const DisplayFile& file, Color background, const DeviceSpace&
     // partition of the frame (bands, damaged rectangles) gives the same pixels.
     RasterSink sink(canvas, space.clip_rect, line_path);
     WalkBuffers buffers;
-    for (const Segment* row : order) {
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const Segment* row = order[i];
+        if (i < art.size() && art[i] != nullptr) {
+            draw_line_art(*art[i], canvas);
+            continue;
+        }
         const Transform2D to_device = space.window_to_device * row->attributes.transform;
         const SegmentView segment = file.view(*row);
         SegmentWalker walker(segment, to_device, background, space.clip_rect, sink, buffers);
@@ -59,6 +64,20 @@ void draw_segments(const DisplayFile& file, Color background, const DeviceSpace&
             draw_highlight(sink, bounds_of(segment, to_device, space, background));
         }
     }
+}
+
+} // namespace
+
+void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
+                   std::span<const Segment* const> order, PixelView frame,
+                   const raster::DeviceBox& pixels, LinePath line_path) {
+    draw_segments_from(file, background, space, order, {}, frame, pixels, line_path);
+}
+
+void draw_segments(const DisplayFile& file, Color background, const DeviceSpace& space,
+                   std::span<const Segment* const> order, std::span<const LineArt* const> art,
+                   PixelView frame, const raster::DeviceBox& pixels) {
+    draw_segments_from(file, background, space, order, art, frame, pixels, LinePath::Fast);
 }
 
 void draw_segments_banded(const DisplayFile& file, Color background, const DeviceSpace& space,

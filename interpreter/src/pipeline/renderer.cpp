@@ -6,6 +6,7 @@
 #include "pipeline/content_bounds.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "pipeline/line_art.hpp"
 #include "raster/canvas.hpp"
 
 #include <df/renderer.hpp>
@@ -236,6 +237,15 @@ struct Renderer::Impl {
         bool has_contents = false;
         pipeline::ContentBox contents;
         bool exact = true; // bounds from a walk, else conservative ones (fill_loosely)
+        // The segment's device geometry when it is line art (line_art.hpp), for art_revision:
+        // recorded when a revision is drawn into damage the second time, so that a segment that
+        // moves every frame is never recorded, and one that stays is no longer walked.
+        enum class Art : std::uint8_t { Unknown, Kept, NotArt };
+        Art art_state = Art::Unknown;
+        std::uint64_t art_revision = 0;
+        bool touched = false;
+        std::uint64_t touched_revision = 0;
+        pipeline::LineArt art;
     };
 
     RenderOptions options;
@@ -251,8 +261,41 @@ struct Renderer::Impl {
         if (!cache_view || !(*cache_view == view)) {
             cache.clear();
             by_row.clear();
+            art_points = 0;
             cache_view = view;
         }
+    }
+
+    // The points kept in line art over all entries, and the most kept (32 MB of points).
+    std::size_t art_points = 0;
+    static constexpr std::size_t max_art_points = std::size_t{1} << 21;
+
+    // The row's line art if it has some for its revision (see CacheEntry::art).
+    const pipeline::LineArt* art_of(CacheEntry& e, const DisplayFile& file,
+                                    const pipeline::DeviceSpace& space, const View& view,
+                                    const Segment& row) {
+        if (row.attributes.highlighting == Highlighting::On) {
+            return nullptr; // its frame is drawn by the walk
+        }
+        if (e.art_state != CacheEntry::Art::Unknown && e.art_revision == row.revision) {
+            return e.art_state == CacheEntry::Art::Kept ? &e.art : nullptr;
+        }
+        if (!e.touched || e.touched_revision != row.revision) {
+            e.touched = true;
+            e.touched_revision = row.revision;
+            return nullptr;
+        }
+        if (art_points >= max_art_points) {
+            return nullptr;
+        }
+        art_points -= e.art.points.size();
+        const bool kept = pipeline::record_line_art(
+            file.view(row), space.window_to_device * row.attributes.transform, view.background,
+            space.clip_rect, e.art);
+        art_points += e.art.points.size();
+        e.art_state = kept ? CacheEntry::Art::Kept : CacheEntry::Art::NotArt;
+        e.art_revision = row.revision;
+        return kept ? &e.art : nullptr;
     }
 
     static void fill(CacheEntry& e, const DisplayFile& file, const pipeline::DeviceSpace& space,
@@ -496,6 +539,15 @@ struct Renderer::Impl {
         }
     }
     std::vector<DeviceBox> order_bounds;
+    std::vector<CacheEntry*> order_entries; // render_frame: parallel to order_bounds
+    // render_frame's lists, kept so that a frame allocates nothing once they have grown: the
+    // damage, the segments meeting a damaged rectangle with their entries and line art, and the
+    // snapshot of the frame before last (reused for the next one).
+    std::vector<DeviceBox> frame_damage;
+    std::vector<const Segment*> touching_rows;
+    std::vector<CacheEntry*> touching_entries;
+    std::vector<const pipeline::LineArt*> touching_art;
+    Snapshot spare;
     // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
     // when that is cheap: where both pictures are of one view and no raster operation, they
     // differ only inside the old and new bounds of the segments that changed between them
@@ -597,10 +649,11 @@ struct Renderer::Impl {
         }
     }
 
-    // The segments of order whose bounds meet d (not empty), in order.
+    // The segments of order whose bounds meet d (not empty), in order, and their entries.
     void touching(const DeviceBox& d, std::span<const Segment* const> order,
-                  std::vector<const Segment*>& out) {
+                  std::vector<const Segment*>& out, std::vector<CacheEntry*>& out_entries) {
         out.clear();
+        out_entries.clear();
         const std::size_t n = order.size();
         const int* __restrict x0 = bounds_x0.data();
         const int* __restrict y0 = bounds_y0.data();
@@ -615,6 +668,7 @@ struct Renderer::Impl {
         for (std::size_t k = 0; k < n; ++k) {
             if (hit[k]) {
                 out.push_back(order[k]);
+                out_entries.push_back(order_entries[k]);
             }
         }
     }
@@ -711,13 +765,15 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     // Once caught up, the back buffer shows what the front one does.
     const bool caught_up = s.plan_catch_up();
     const Snapshot& old = s.shown[caught_up ? 1 - s.back : s.back];
-    Snapshot now;
+    Snapshot& now = s.spare;
     now.valid = true;
+    now.whole = false;
     now.view = view;
     const auto space = pipeline::device_space(view);
     if (!space || width == 0 || height == 0) {
         target.clear(view.background);
-        s.shown[s.back] = now;
+        now.segments.clear();
+        std::swap(s.shown[s.back], now);
         s.frame.swap();
         s.back = 1 - s.back;
         return s.frame.front();
@@ -738,12 +794,16 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     now.whole = whole;
     // The bounds in drawing order, from the states above (order points into rows).
     s.order_bounds.clear();
+    s.order_entries.clear();
     for (const Segment* row : order) {
-        s.order_bounds.push_back(now.segments[static_cast<std::size_t>(row - rows.data())].bounds);
+        const auto i = static_cast<std::size_t>(row - rows.data());
+        s.order_bounds.push_back(now.segments[i].bounds);
+        s.order_entries.push_back(s.row_entries[i]);
     }
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
-    std::vector<DeviceBox> damage;
+    std::vector<DeviceBox>& damage = s.frame_damage;
+    damage.clear();
     const bool can_patch =
         s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
     if (can_patch) {
@@ -765,7 +825,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         // in priority order, clipped to it.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
-        std::vector<const Segment*> touching;
+        std::vector<const Segment*>& touching = s.touching_rows;
+        std::vector<Impl::CacheEntry*>& entries = s.touching_entries;
+        std::vector<const pipeline::LineArt*>& art = s.touching_art;
         s.split_bounds();
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
@@ -775,14 +837,21 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
                 raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
                                     view.background.argb);
             }
-            s.touching(d, order, touching);
-            pipeline::draw_segments(file, view.background, *space, touching, pixels, d);
+            s.touching(d, order, touching, entries);
+            // Segments that stayed as they were are drawn from their line art, where they have
+            // some: only its runs that meet d.
+            art.clear();
+            for (std::size_t k = 0; k < touching.size(); ++k) {
+                art.push_back(entries[k] ? s.art_of(*entries[k], file, *space, view, *touching[k])
+                                         : nullptr);
+            }
+            pipeline::draw_segments(file, view.background, *space, touching, art, pixels, d);
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
             s.stats.segments_drawn += touching.size();
         }
     }
-    s.shown[s.back] = std::move(now);
+    std::swap(s.shown[s.back], now); // now: the old snapshot, to be reused
     s.frame.swap();
     s.back = 1 - s.back;
     return s.frame.front();

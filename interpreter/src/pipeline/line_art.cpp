@@ -1,0 +1,167 @@
+// LineArt: recording a segment's opaque solid 1-pixel strokes in runs, and drawing them again.
+#include "pipeline/line_art.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <string_view>
+
+namespace df::pipeline {
+
+namespace {
+
+bool exact(Point p) {
+    return std::fabs(p.x) < raster::exact_coordinate_limit &&
+           std::fabs(p.y) < raster::exact_coordinate_limit; // false for NaN
+}
+
+bool thin_opaque_solid(const raster::Stroke& stroke) {
+    return stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque();
+}
+
+// The pixel column or row of a coordinate within the exact range, held inside int's range (a
+// box only has to meet the same clip boxes, which lie inside the frame).
+int pixel_clamped(double v) {
+    constexpr double limit = 1073741824.0; // 2^30
+    return static_cast<int>(std::clamp(std::floor(v), -limit, limit));
+}
+
+// The Sink of a recording walk: strokes become runs, anything else ends the recording.
+class LineArtRecorder {
+public:
+    explicit LineArtRecorder(LineArt& art) : art_(art) {}
+
+    bool ok() const { return ok_; }
+
+    void pick_id(std::int32_t) {}
+
+    void polyline(std::span<const Point> points, raster::PolylineClosure closure,
+                  const raster::Stroke& stroke, int&) {
+        shape(points, closure, stroke);
+    }
+    void shape(std::span<const Point> points, raster::PolylineClosure closure,
+               const raster::Stroke& stroke) {
+        if (!ok_ || points.empty()) {
+            return;
+        }
+        if (!thin_opaque_solid(stroke) || !std::all_of(points.begin(), points.end(), exact) ||
+            art_.points.size() + points.size() + 1 > max_line_art_points) {
+            fail();
+            return;
+        }
+        const std::uint32_t argb = stroke.color.argb;
+        std::size_t next = 0; // the first point not yet in a run
+        // A line that goes on from the end of the last run, in its colour, extends it (a
+        // drawing of line instructions from the pen).
+        if (!art_.runs.empty() && open_run_) {
+            LineArt::Run& last = art_.runs.back();
+            if (last.argb == argb && last.algorithm == stroke.algorithm &&
+                last.count < line_art_run + 1 && last.count >= 1) {
+                const Point end = art_.points[last.first + last.count - 1];
+                if (end.x == points[0].x && end.y == points[0].y) {
+                    next = 1;
+                    while (next < points.size() && last.count < line_art_run + 1) {
+                        art_.points.push_back(points[next++]);
+                        ++last.count;
+                    }
+                }
+            }
+        }
+        if (next == 0) {
+            start_run(points[0], argb, stroke.algorithm);
+            next = 1;
+        }
+        // Runs share their end points: the next run starts at the last run's last point.
+        while (next < points.size()) {
+            LineArt::Run& last = art_.runs.back();
+            if (last.count == line_art_run + 1) {
+                start_run(art_.points[last.first + last.count - 1], argb, stroke.algorithm);
+                continue;
+            }
+            art_.points.push_back(points[next++]);
+            ++art_.runs.back().count;
+        }
+        open_run_ = true;
+        if (closure == raster::PolylineClosure::Closed && points.size() >= 2) {
+            start_run(points.back(), argb, stroke.algorithm);
+            art_.points.push_back(points[0]);
+            ++art_.runs.back().count;
+            open_run_ = false; // its end is the first point, not the pen
+        }
+    }
+
+    void area(std::span<const Point>, const AreaStyle&) { fail(); }
+    void box(Point, Point, const raster::Paint&) { fail(); }
+    void conic(const DeviceConic&, ConicPart, const AreaStyle&, const raster::Stroke&, Filled) {
+        fail();
+    }
+    void dot(Point, Color) { fail(); }
+    void marker(Point, MarkerType, Color) { fail(); }
+    void text(Point, std::string_view, int, TextDirection, Color) { fail(); }
+    void flood(Point, const raster::Paint&) { fail(); }
+    void boundary(Point, Color, const raster::Paint&) { fail(); }
+
+private:
+    void start_run(Point first, std::uint32_t argb, LineAlgorithm algorithm) {
+        LineArt::Run run;
+        run.first = static_cast<std::uint32_t>(art_.points.size());
+        run.count = 1;
+        run.argb = argb;
+        run.algorithm = algorithm;
+        art_.points.push_back(first);
+        art_.runs.push_back(run);
+    }
+    void fail() { ok_ = false; }
+
+    LineArt& art_;
+    bool ok_ = true;
+    bool open_run_ = false; // the last run ends where a following line would start
+};
+
+} // namespace
+
+bool record_line_art(const SegmentView& segment, const Transform2D& to_device, Color background,
+                     const clip::ClipRect& visible, LineArt& art) {
+    art.clear();
+    LineArtRecorder recorder(art);
+    SegmentWalker walker(segment, to_device, background, visible, recorder);
+    for (std::size_t i = 0; i < segment.instructions.size() && recorder.ok(); i += 64) {
+        walker.walk(i, i + 64);
+    }
+    if (!recorder.ok()) {
+        art.clear();
+        return false;
+    }
+    for (LineArt::Run& run : art.runs) {
+        const Point* p = art.points.data() + run.first;
+        double x0 = p[0].x, x1 = p[0].x, y0 = p[0].y, y1 = p[0].y;
+        for (std::uint32_t i = 1; i < run.count; ++i) {
+            x0 = std::min(x0, p[i].x);
+            x1 = std::max(x1, p[i].x);
+            y0 = std::min(y0, p[i].y);
+            y1 = std::max(y1, p[i].y);
+        }
+        // A Bresenham or DDA walk stays inside the box of its end pixels.
+        run.box = {pixel_clamped(x0), pixel_clamped(y0), pixel_clamped(x1), pixel_clamped(y1)};
+    }
+    return true;
+}
+
+void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
+    const raster::DeviceBox clip = canvas.clip();
+    if (clip.empty()) {
+        return;
+    }
+    const Point* points = art.points.data();
+    for (const LineArt::Run& run : art.runs) {
+        const raster::DeviceBox& b = run.box;
+        if (b.x1 < clip.x0 || b.x0 > clip.x1 || b.y1 < clip.y0 || b.y0 > clip.y1) {
+            continue;
+        }
+        raster::stroke_shape(canvas, std::span<const Point>(points + run.first, run.count),
+                             raster::PolylineClosure::Open,
+                             raster::Stroke{Color{run.argb}, 0xFFFF, 1, run.algorithm});
+    }
+}
+
+} // namespace df::pipeline
