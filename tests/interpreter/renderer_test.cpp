@@ -435,3 +435,39 @@ TEST_CASE("A crowded scene with a few segments moving per frame equals a full re
         CHECK(incremental > 30);
     }
 }
+
+TEST_CASE("Double buffering by rename for hundreds of frames keeps equal to a full redraw") {
+    // A new segment name every frame (the old one deleted): the renderer's per-segment memory of
+    // names long gone is dropped along the way, and what it keeps still matches the file.
+    df::DisplayFile file;
+    for (int s = 1; s <= 20; ++s) {
+        file.create_segment(s);
+        file.set_color(df::bgi_palette[static_cast<std::size_t>(s % 15 + 1)].color);
+        file.move({static_cast<double>(s * 9), 5});
+        file.line({static_cast<double>(200 - s * 9), 145});
+        file.close_segment();
+    }
+    const df::View view = view_of(200, 150);
+    df::Renderer renderer(df::RenderOptions{1, df::Incremental::On});
+    df::SegmentName shown = 0;
+    for (int frame = 0; frame < 400; ++frame) {
+        const df::SegmentName next = static_cast<df::SegmentName>(1000 + frame);
+        file.create_segment(next);
+        file.set_color(df::colors::yellow);
+        const double x = static_cast<double>(frame % 180);
+        const std::array<Point, 4> outline{{{x, 20}, {x + 15, 40}, {x, 60}, {x, 20}}};
+        file.polyline(outline);
+        file.close_segment();
+        if (shown != 0) {
+            file.delete_segment(shown);
+        }
+        shown = next;
+        if (frame % 7 == 3) {
+            file.set_transform(1 + frame % 20, df::Transform2D::translate(1, 0));
+        }
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        CAPTURE(frame);
+        REQUIRE(renderer.render_frame(file, view) == expected);
+    }
+}

@@ -361,6 +361,7 @@ struct Renderer::Impl {
     void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
                  std::span<const Segment> rows) {
         use_view(view);
+        forget_deleted(file);
         stale.clear();
         row_entries.assign(rows.size(), nullptr);
         if (by_row.size() != rows.size()) {
@@ -413,6 +414,23 @@ struct Renderer::Impl {
                 fill(*stale[i].second, file, space, view, *stale[i].first);
             }
         });
+    }
+    // Drops the entries of segments no longer in the file (deleted, or renamed: double
+    // buffering by rename makes a new name every frame) once they outnumber the live ones, so
+    // that the cache and its line art stay in proportion to the display file.
+    void forget_deleted(const DisplayFile& file) {
+        if (cache.size() <= 2 * file.segments().size() + 64) {
+            return;
+        }
+        for (auto it = cache.begin(); it != cache.end();) {
+            if (file.contains(it->first)) {
+                ++it;
+                continue;
+            }
+            art_points -= it->second.art.points.size();
+            it = cache.erase(it);
+        }
+        by_row.clear(); // it points at entries
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
     std::vector<CacheEntry*> row_entries;
@@ -680,6 +698,7 @@ struct Renderer::Impl {
     bool conservative_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
                                const View& view, std::span<const Segment* const> order) {
         use_view(view);
+        forget_deleted(file);
         bool whole = false;
         order_bounds.clear();
         for (const Segment* row : order) {
