@@ -704,11 +704,26 @@ struct Renderer::Impl {
             hit[k] = static_cast<std::uint32_t>((x0[k] <= dx1) & (dx0 <= x1[k]) & (y0[k] <= dy1) &
                                                 (dy0 <= y1[k]));
         }
-        for (std::size_t k = 0; k < n; ++k) {
+        // A rectangle meets a few dozen segments of a thousand: groups of eight without a hit
+        // are passed over with one test.
+        const auto take = [&](std::size_t k) {
             if (hit[k]) {
                 out.push_back(order[k]);
                 out_entries.push_back(order_entries[k]);
             }
+        };
+        std::size_t k = 0;
+        for (; k + 8 <= n; k += 8) {
+            if ((hit[k] | hit[k + 1] | hit[k + 2] | hit[k + 3] | hit[k + 4] | hit[k + 5] |
+                 hit[k + 6] | hit[k + 7]) == 0) {
+                continue;
+            }
+            for (std::size_t j = k; j < k + 8; ++j) {
+                take(j);
+            }
+        }
+        for (; k < n; ++k) {
+            take(k);
         }
     }
 
