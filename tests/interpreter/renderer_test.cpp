@@ -471,3 +471,49 @@ TEST_CASE("Double buffering by rename for hundreds of frames keeps equal to a fu
         REQUIRE(renderer.render_frame(file, view) == expected);
     }
 }
+
+TEST_CASE("Damaged rectangles drawn on two threads equal a full redraw") {
+    // Large stars far apart, a few rotating per frame: several damaged rectangles of enough
+    // pixels to be drawn on the pool's threads, over static stars drawn from their line art.
+    std::mt19937_64 rng(8080);
+    df::DisplayFile file;
+    const int segments = 60;
+    std::vector<Point> centres;
+    for (int s = 1; s <= segments; ++s) {
+        file.create_segment(s);
+        file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        const Point c{static_cast<double>(rng() % 640), static_cast<double>(rng() % 480)};
+        centres.push_back(c);
+        std::vector<Point> outline;
+        const double radius = 40 + static_cast<double>(rng() % 60);
+        for (int k = 0; k <= 30; ++k) {
+            const double r = k % 2 ? radius : radius / 3;
+            const double a = 2 * 3.14159265358979 * (k % 30) / 30;
+            outline.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+        }
+        file.polyline(outline);
+        if (s % 5 == 0) {
+            file.set_fill(df::FillStyle::Solid, df::colors::cyan);
+            file.fill_circle(c, 8); // not line art: walked
+        }
+        file.close_segment();
+    }
+    const df::View view = view_of(640, 480);
+    df::Renderer renderer(df::RenderOptions{2, df::Incremental::On});
+    int parallel = 0;
+    for (int frame = 0; frame < 40; ++frame) {
+        for (int m = 0; m < 3; ++m) {
+            const int s = 1 + static_cast<int>(rng() % segments);
+            file.set_transform(
+                s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360),
+                                                 centres[static_cast<std::size_t>(s - 1)]));
+        }
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        CAPTURE(frame);
+        REQUIRE(renderer.render_frame(file, view) == expected);
+        const df::RenderStats& stats = renderer.last_stats();
+        parallel += !stats.full && stats.threads == 2 ? 1 : 0;
+    }
+    CHECK(parallel > 10);
+}

@@ -585,8 +585,20 @@ struct Renderer::Impl {
     std::vector<DeviceBox> frame_damage;
     std::vector<const Segment*> touching_rows;
     std::vector<CacheEntry*> touching_entries;
-    std::vector<const pipeline::LineArt*> touching_art;
     Snapshot spare;
+    // An incremental frame's damaged rectangles with their segments (patch_rows, and their line
+    // art or none in patch_art, from `first` on); drawn on the pool's threads when there are
+    // several and they cover at least parallel_patch_area pixels (fewer cost less than waking
+    // a thread).
+    struct Patch {
+        DeviceBox box;
+        std::size_t first = 0;
+        std::size_t count = 0;
+    };
+    static constexpr long long parallel_patch_area = 32768;
+    std::vector<Patch> patches;
+    std::vector<const Segment*> patch_rows;
+    std::vector<const pipeline::LineArt*> patch_art;
     // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
     // when that is cheap: where both pictures are of one view and no raster operation, they
     // differ only inside the old and new bounds of the segments that changed between them
@@ -877,33 +889,56 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             s.copy_catch_up(damage);
         }
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
-        // in priority order, clipped to it.
+        // in priority order, clipped to it. The segments and their line art are found first,
+        // on this thread (finding line art may record it); the rectangles do not overlap
+        // (add_damage merges those that do), so they can then be drawn on several threads.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*>& touching = s.touching_rows;
         std::vector<Impl::CacheEntry*>& entries = s.touching_entries;
-        std::vector<const pipeline::LineArt*>& art = s.touching_art;
         s.split_bounds();
+        s.patches.clear();
+        s.patch_rows.clear();
+        s.patch_art.clear();
         for (const DeviceBox& d : damage) {
             if (d.empty()) {
                 continue;
             }
+            s.touching(d, order, touching, entries);
+            s.patches.push_back({d, s.patch_rows.size(), touching.size()});
+            // Segments that stayed as they were are drawn from their line art, where they have
+            // some: only its runs that meet d.
+            for (std::size_t k = 0; k < touching.size(); ++k) {
+                s.patch_rows.push_back(touching[k]);
+                s.patch_art.push_back(
+                    entries[k] ? s.art_of(*entries[k], file, *space, view, *touching[k]) : nullptr);
+            }
+            ++s.stats.damaged_rects;
+            s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
+            s.stats.segments_drawn += touching.size();
+        }
+        const auto draw_patch = [&](unsigned i) {
+            const Impl::Patch& patch = s.patches[i];
+            const DeviceBox& d = patch.box;
             for (int y = d.y0; y <= d.y1; ++y) {
                 raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
                                     view.background.argb);
             }
-            s.touching(d, order, touching, entries);
-            // Segments that stayed as they were are drawn from their line art, where they have
-            // some: only its runs that meet d.
-            art.clear();
-            for (std::size_t k = 0; k < touching.size(); ++k) {
-                art.push_back(entries[k] ? s.art_of(*entries[k], file, *space, view, *touching[k])
-                                         : nullptr);
+            pipeline::draw_segments(
+                file, view.background, *space,
+                std::span<const Segment* const>(s.patch_rows).subspan(patch.first, patch.count),
+                std::span<const pipeline::LineArt* const>(s.patch_art)
+                    .subspan(patch.first, patch.count),
+                pixels, d);
+        };
+        const auto patches = static_cast<unsigned>(s.patches.size());
+        if (s.pool.threads() > 1 && patches > 1 && damaged_area >= Impl::parallel_patch_area) {
+            s.stats.threads = s.pool.threads();
+            s.pool.run(patches, draw_patch);
+        } else {
+            for (unsigned i = 0; i < patches; ++i) {
+                draw_patch(i);
             }
-            pipeline::draw_segments(file, view.background, *space, touching, art, pixels, d);
-            ++s.stats.damaged_rects;
-            s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
-            s.stats.segments_drawn += touching.size();
         }
     }
     std::swap(s.shown[s.back], now); // now: the old snapshot, to be reused
