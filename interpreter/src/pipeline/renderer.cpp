@@ -386,7 +386,7 @@ struct Renderer::Impl {
         stale.clear();
         row_entries.assign(rows.size(), nullptr);
         if (by_row.size() != rows.size()) {
-            by_row.assign(rows.size(), {0, nullptr});
+            by_row.assign(rows.size(), RowCache{});
         }
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const Segment& row = rows[i];
@@ -394,20 +394,34 @@ struct Renderer::Impl {
                 continue;
             }
             // The entry of the row found at this place last time, when it is the same name:
-            // no hashing for a display file whose table did not change.
-            auto& [name, known] = by_row[i];
-            if (known == nullptr || name != row.name) {
-                known = &cache[row.name];
-                name = row.name;
+            // no hashing for a display file whose table did not change, and no look at the
+            // entry itself while the row's revision stays what it was.
+            RowCache& known = by_row[i];
+            if (known.entry == nullptr || known.name != row.name) {
+                known.entry = &cache[row.name];
+                known.name = row.name;
+                known.take(*known.entry);
             }
-            CacheEntry& e = *known;
-            row_entries[i] = &e;
-            if (e.revision != row.revision) {
-                changed.push_back({&row, &e});
-            } else if (!e.exact) {
-                stale.push_back({&row, &e});
+            row_entries[i] = known.entry;
+            if (known.revision != row.revision) {
+                changed.push_back({&row, known.entry});
+                changed_rows.push_back(i);
+            } else if (!known.exact) {
+                stale.push_back({&row, known.entry});
+                changed_rows.push_back(i);
             }
         }
+        fill_changed(file, space, view);
+        // The rows' copies follow their entries.
+        for (const std::size_t i : changed_rows) {
+            by_row[i].take(*by_row[i].entry);
+        }
+        changed_rows.clear();
+    }
+
+    // refresh's filling of the entries in `changed` and `stale`.
+    void fill_changed(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                      const View& view) {
         // Many changed segments (an animation that moves them all) make a full redraw, whose
         // bands only need conservative bounds, and the damage of the next frame too: those
         // come without a walk. A few are bounded exactly, for a tight damage; so are the
@@ -454,10 +468,27 @@ struct Renderer::Impl {
         by_row.clear(); // it points at entries
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
+    std::vector<std::size_t> changed_rows; // the rows of changed and stale
     std::vector<CacheEntry*> row_entries;
     // The cache entry of each row position's name the last time (node pointers of the map
-    // stay valid until it is cleared).
-    std::vector<std::pair<SegmentName, CacheEntry*>> by_row;
+    // stay valid until it is cleared), with a copy of what render_frame reads of it, so that a
+    // frame's pass over the rows reads one array instead of a thousand map nodes.
+    struct RowCache {
+        SegmentName name = 0;
+        CacheEntry* entry = nullptr;
+        std::uint64_t revision = 0;
+        DeviceBox bounds;
+        bool raster_operation = false;
+        bool exact = true;
+
+        void take(const CacheEntry& e) {
+            revision = e.revision;
+            bounds = to_box(e.bounds);
+            raster_operation = e.raster_operation;
+            exact = e.exact;
+        }
+    };
+    std::vector<RowCache> by_row;
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
     // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
@@ -853,9 +884,10 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     for (std::size_t i = 0; i < rows.size(); ++i) {
         SegmentState& state = now.segments[i];
         state = {rows[i].name, rows[i].revision, DeviceBox{}};
-        if (const Impl::CacheEntry* e = s.row_entries[i]) {
-            state.bounds = to_box(e->bounds);
-            whole = whole || e->raster_operation;
+        if (s.row_entries[i] != nullptr) {
+            const Impl::RowCache& known = s.by_row[i];
+            state.bounds = known.bounds;
+            whole = whole || known.raster_operation;
         }
     }
     now.whole = whole;
