@@ -109,11 +109,14 @@ TEST_CASE("A banded multi-threaded full frame equals the single-threaded render"
 
 TEST_CASE(
     "Bounds of many changed segments found on several threads give the single-threaded picture") {
-    // Past 64 stale segments the Renderer bounds them on its pool: frame after frame every
-    // segment moves, and the banded picture and every bound must equal the plain ones.
+    // Past 64 stale segments the Renderer bounds them on its pool, and a full redraw of 512
+    // or more finds their content boxes there too: frame after frame every segment moves, and
+    // the banded picture and every bound must equal the plain ones; then one segment holds a
+    // flood fill (which its pool thread must report: the frame is drawn whole).
     std::mt19937_64 rng(57);
     df::DisplayFile file;
-    for (int s = 1; s <= 150; ++s) {
+    const int segments = 600;
+    for (int s = 1; s <= segments; ++s) {
         file.create_segment(s);
         random_contents(file, rng, 160, 120);
         file.close_segment();
@@ -122,7 +125,14 @@ TEST_CASE(
     for (const unsigned threads : {2u, 4u}) {
         df::Renderer renderer(df::RenderOptions{threads, df::Incremental::On});
         for (int frame = 0; frame < 12; ++frame) {
-            for (int s = 1; s <= 150; ++s) {
+            if (frame == 10) {
+                file.create_segment(segments + 1);
+                file.set_fill(df::FillStyle::Solid, df::colors::red);
+                file.flood_fill({1, 1});
+                file.close_segment();
+                file.set_priority(segments + 1, 0);
+            }
+            for (int s = 1; s <= segments; ++s) {
                 file.set_transform(
                     s, df::Transform2D::rotate_about(static_cast<double>(rng() % 360), {80, 60}));
             }
@@ -133,10 +143,11 @@ TEST_CASE(
             df::Framebuffer actual;
             renderer.render(file, view, actual);
             REQUIRE(actual == expected);
-            for (int s = 1; s <= 150; s += 7) {
+            for (int s = 1; s <= segments; s += 37) {
                 CHECK(renderer.bounds(file, view, s) == df::segment_bounds(file, view, s));
             }
         }
+        file.delete_segment(segments + 1);
     }
 }
 

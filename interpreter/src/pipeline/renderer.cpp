@@ -609,7 +609,7 @@ struct Renderer::Impl {
         }
     }
     std::vector<DeviceBox> order_bounds;
-    std::vector<CacheEntry*> order_entries; // render_frame: parallel to order_bounds
+    std::vector<CacheEntry*> order_entries; // parallel to order_bounds
     // render_frame's lists, kept so that a frame allocates nothing once they have grown: the
     // damage, the segments meeting a damaged rectangle with their entries and line art, and the
     // snapshot of the frame before last (reused for the next one).
@@ -774,33 +774,58 @@ struct Renderer::Impl {
     // its transform: no walk, which is what a full frame of moving segments would otherwise
     // pay per segment before drawing), for culling them from bands; and whether any holds a
     // raster operation. A segment whose box cannot be bounded that way is walked.
+    //
+    // The map's entries are found on this thread (that may insert them); the boxes of a display
+    // file of many segments are then computed on the pool's threads, each segment's in its own
+    // entry (this is the serial part of a full frame on several threads).
     bool conservative_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
                                const View& view, std::span<const Segment* const> order) {
         use_view(view);
         forget_deleted(file);
-        bool whole = false;
-        order_bounds.clear();
-        for (const Segment* row : order) {
-            CacheEntry& e = cache[row->name];
-            const pipeline::ContentBox& contents = contents_of(e, file, *row);
-            whole = whole || contents.raster_operation;
-            const auto b = pipeline::conservative_bounds(
-                contents, space.window_to_device * row->attributes.transform, space);
-            if (!b) {
-                if (e.revision != row->revision || !e.exact) {
-                    fill(e, file, space, view, *row);
-                }
-                order_bounds.push_back(to_box(e.bounds));
-                continue;
-            }
-            DeviceBox box = to_box(*b);
-            if (row->attributes.highlighting == Highlighting::On && !box.empty()) {
-                box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
-            }
-            order_bounds.push_back(box);
+        const std::size_t n = order.size();
+        order_bounds.resize(n);
+        order_entries.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            order_entries[i] = &cache[order[i]->name];
         }
-        return whole;
+        // Bounds of order[first, last); whether any of them holds a raster operation.
+        const auto bound = [&](std::size_t first, std::size_t last) {
+            bool whole = false;
+            for (std::size_t i = first; i < last; ++i) {
+                const Segment& row = *order[i];
+                CacheEntry& e = *order_entries[i];
+                const pipeline::ContentBox& contents = contents_of(e, file, row);
+                whole = whole || contents.raster_operation;
+                const auto b = pipeline::conservative_bounds(
+                    contents, space.window_to_device * row.attributes.transform, space);
+                if (!b) {
+                    if (e.revision != row.revision || !e.exact) {
+                        fill(e, file, space, view, row);
+                    }
+                    order_bounds[i] = to_box(e.bounds);
+                    continue;
+                }
+                DeviceBox box = to_box(*b);
+                if (row.attributes.highlighting == Highlighting::On && !box.empty()) {
+                    box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
+                }
+                order_bounds[i] = box;
+            }
+            return whole;
+        };
+        const unsigned threads = pool.threads();
+        if (threads < 2 || n < parallel_bounds) {
+            return bound(0, n);
+        }
+        std::array<bool, 64> whole_part{};
+        const unsigned tasks = std::min<unsigned>(threads, whole_part.size());
+        pool.run(tasks, [&](unsigned task) {
+            whole_part[task] = bound(n * task / tasks, n * (task + 1) / tasks);
+        });
+        return std::any_of(whole_part.begin(), whole_part.begin() + tasks,
+                           [](bool whole) { return whole; });
     }
+    static constexpr std::size_t parallel_bounds = 512; // segments
 };
 
 Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options)) {}
