@@ -1,5 +1,6 @@
 // draw_segments_banded (recorded geometry replayed band by band, each band cleared as it is
 // drawn) against the plain path: the frame cleared, then draw_segments on the whole of it.
+#include "pipeline/banded_sink.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
 
@@ -375,5 +376,151 @@ TEST_CASE("The one-thread Renderer's banded full frame equals df::render") {
         CHECK(differing(a, whole(file, view)) == 0);
         df::render(file, view, b);
         CHECK(differing(b, whole(file, view)) == 0);
+    }
+}
+
+namespace {
+
+// Many short lines (most of them opaque, solid and thin: recorded as ThinLines once the picture
+// is banded), some across band edges, some partly or wholly outside the clip box, now and then
+// a translucent, patterned or wide one, a box (a command between the lines of a band), and
+// with Raster::Flood a flood fill half-way (a flush: the lines after it are drawn in bands
+// already cleared).
+enum class Raster : std::uint8_t { None, Flood };
+df::DisplayFile short_lines(std::mt19937_64& rng, int width, int height, int count, Raster raster) {
+    df::DisplayFile file;
+    file.create_segment(1);
+    const auto near = [&](int extent) {
+        return static_cast<double>(static_cast<int>(rng() % static_cast<unsigned>(extent + 8)) -
+                                   4) +
+               static_cast<double>(rng() % 4) * 0.25;
+    };
+    for (int i = 0; i < count; ++i) {
+        const std::uint32_t alpha = rng() % 16 == 0 ? 0x80000000u : 0xFF000000u;
+        file.set_color(df::Color{alpha | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        switch (rng() % 24) {
+        case 0:
+            file.set_line_algorithm(rng() % 2 ? df::LineAlgorithm::Bresenham
+                                              : df::LineAlgorithm::Dda);
+            break;
+        case 1:
+            file.set_line_style(rng() % 2 ? df::LineStyle::Solid : df::LineStyle::Dashed);
+            break;
+        case 2:
+            file.set_line_width(rng() % 2 ? 1 : 3);
+            break;
+        case 3:
+            file.set_fill(df::FillStyle::Solid,
+                          df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+            file.bar({near(width), near(height)}, {near(width), near(height)});
+            break;
+        case 4:
+            if (raster == Raster::Flood && i > count / 2) {
+                raster = Raster::None;
+                file.set_fill(df::FillStyle::Solid, df::Color{0xFF123456u});
+                file.flood_fill({near(width), near(height)});
+            }
+            break;
+        case 5: {
+            const double far[] = {-1e9, 1e15, -3e12};
+            file.move({near(width), near(height)});
+            file.line({far[rng() % 3], near(height)});
+            break;
+        }
+        default:
+            break;
+        }
+        const Point from{near(width), near(height)};
+        const int reach = rng() % 8 == 0 ? 60 : 12;
+        const auto step = [&] {
+            return static_cast<double>(
+                static_cast<int>(rng() % static_cast<unsigned>(2 * reach + 1)) - reach);
+        };
+        if (rng() % 4 != 0) {
+            file.move(from);
+        }
+        file.line({from.x + step(), from.y + step()});
+    }
+    file.close_segment();
+    return file;
+}
+
+} // namespace
+
+TEST_CASE("Short lines recorded per band and replayed in each band equal the lines drawn whole") {
+    const std::uint64_t seed = 20261215;
+    std::mt19937_64 rng(seed);
+    for (int trial = 0; trial < 120; ++trial) {
+        CAPTURE(seed, trial);
+        const int width = 1 + static_cast<int>(rng() % 200);
+        const int height = 1 + static_cast<int>(rng() % 150);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+        if (rng() % 4 == 0) {
+            view.viewport = df::Box{width * 0.1, height * 0.2, width * 0.8, height * 0.9};
+            view.window = df::Box{0, 0, static_cast<double>(width), static_cast<double>(height)};
+        }
+        const df::DisplayFile file =
+            short_lines(rng, width, height, 1 + static_cast<int>(rng() % 400),
+                        rng() % 3 == 0 ? Raster::Flood : Raster::None);
+        const df::Framebuffer expected = whole(file, view);
+        for (const int rows : {1, 3, 8, 17, 96}) {
+            CAPTURE(width, height, rows);
+            df::pipeline::BandedDraw how;
+            how.band_rows = rows;
+            how.banding = df::pipeline::Banding::Always;
+            CHECK(differing(banded(file, view, how), expected) == 0);
+            how.banding = df::pipeline::Banding::Auto;
+            how.probe = rng() % 20;
+            CAPTURE(how.probe);
+            CHECK(differing(banded(file, view, how), expected) == 0);
+        }
+    }
+}
+
+TEST_CASE("A band that holds more lines than its storage is drawn and goes on, with the same "
+          "pixels") {
+    // 300,000 lines in one band (2^18 fit): a flush, after which lines across the bands' edges
+    // are clipped in every band (the rows are cleared already).
+    df::DisplayFile file;
+    file.create_segment(1);
+    std::mt19937_64 rng(11);
+    for (int i = 0; i < 300000; ++i) {
+        file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        file.move({static_cast<double>(rng() % 40), static_cast<double>(rng() % 30)});
+        file.line({static_cast<double>(rng() % 40), static_cast<double>(32 + rng() % 8)});
+    }
+    file.close_segment();
+    df::View view;
+    view.width = 40;
+    view.height = 40;
+    df::pipeline::BandedDraw how;
+    how.band_rows = 32; // the lines start in the lower band and end in the upper one
+    how.banding = df::pipeline::Banding::Always;
+    CHECK(differing(banded(file, view, how), whole(file, view)) == 0);
+}
+
+TEST_CASE("The probe bands a picture of short lines and draws one of long lines directly") {
+    df::Framebuffer frame(400, 300);
+    const df::raster::DeviceBox clip{0, 0, 399, 299};
+    const df::clip::ClipRect clip_rect{0, 0, 400, 300};
+    const df::raster::Stroke stroke{df::Color{0xFF336699u}, 0xFFFF, 1,
+                                    df::LineAlgorithm::Bresenham};
+    std::mt19937_64 rng(3);
+    for (const int reach : {20, 200}) {
+        CAPTURE(reach);
+        df::pipeline::BandedSink sink(frame.view(), clip, clip_rect, df::Color{0xFF000000u},
+                                      df::pipeline::BandedDraw{});
+        for (int i = 0; i < 16; ++i) {
+            const Point a{static_cast<double>(100 + rng() % 200),
+                          static_cast<double>(50 + rng() % 200)};
+            const Point ends[2] = {a, {a.x + reach / 2, a.y - reach / 3}};
+            int phase = 0;
+            sink.polyline(ends, df::raster::PolylineClosure::Open, stroke, phase);
+        }
+        CHECK(sink.drawing_directly() == (reach > 32));
+        sink.finish();
     }
 }

@@ -15,6 +15,9 @@ namespace {
 constexpr std::size_t max_commands = std::size_t{1} << 17;
 constexpr std::size_t max_points = std::size_t{1} << 21;
 constexpr std::size_t max_chars = std::size_t{1} << 22;
+// A band's ThinLines: storage grown from 48 KB to 3 MB.
+constexpr std::size_t initial_band_lines = std::size_t{1} << 12;
+constexpr std::size_t max_band_lines = std::size_t{1} << 18;
 
 // Replays one command into a band's RasterSink.
 struct Player {
@@ -47,6 +50,12 @@ struct Player {
     }
 };
 
+// The bands' ThinLine storage, kept by each thread from one picture to the next (up to 8 MB), so
+// that a picture of many lines does not allocate, zero and copy it (and fault its pages) anew:
+// 27 instructions a W2 line.
+constexpr std::size_t max_spare_bytes = std::size_t{8} << 20;
+thread_local std::vector<std::vector<band_command::ThinLine>> spare_band_lines;
+
 bool exact(Point p) {
     return std::fabs(p.x) < raster::exact_coordinate_limit &&
            std::fabs(p.y) < raster::exact_coordinate_limit; // false for NaN
@@ -70,9 +79,102 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
     last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
     band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
     bands_.resize(static_cast<std::size_t>(band_count_));
+    band_lines_.resize(static_cast<std::size_t>(band_count_));
+    for (std::vector<band_command::ThinLine>& lines : band_lines_) {
+        if (spare_band_lines.empty()) {
+            break;
+        }
+        lines = std::move(spare_band_lines.back());
+        spare_band_lines.pop_back();
+    }
+    bins_.resize(static_cast<std::size_t>(band_count_));
+    for (std::size_t b = 0; b < bins_.size(); ++b) {
+        std::vector<band_command::ThinLine>& lines = band_lines_[b];
+        bins_[b] = LineBin{lines.data(), lines.data() + lines.size()};
+    }
+    lines_marked_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
         direct_ = true;
+        return;
+    }
+    // ThinLine's 16-bit fields hold any pixel and offset of a frame of at most 2^15 pixels a
+    // side (frames are at most 16384); the clip box is kept inside the rows drawn.
+    const raster::DeviceBox lines_box =
+        intersect(clip_, raster::DeviceBox{0, first_row_, frame_.width - 1, last_row_});
+    if (frame_.width <= 32768 && frame_.height <= 32768 && !lines_box.empty()) {
+        x_begin_ = lines_box.x0;
+        x_end_ = lines_box.x1 + 1.0;
+        y_begin_ = lines_box.y0;
+        y_end_ = lines_box.y1 + 1.0;
+        band_of_row_.resize(static_cast<std::size_t>(last_row_ + 1));
+        for (int y = first_row_; y <= last_row_; ++y) {
+            band_of_row_[static_cast<std::size_t>(y)] =
+                static_cast<std::uint16_t>((y - first_row_) / how_.band_rows);
+        }
+        thin_lines_ = how_.banding == Banding::Always || how_.probe == 0;
+    }
+}
+
+BandedSink::~BandedSink() {
+    std::size_t bytes = 0;
+    for (const std::vector<band_command::ThinLine>& lines : spare_band_lines) {
+        bytes += lines.size() * sizeof(band_command::ThinLine);
+    }
+    for (std::vector<band_command::ThinLine>& lines : band_lines_) {
+        bytes += lines.size() * sizeof(band_command::ThinLine);
+        if (!lines.empty() && bytes <= max_spare_bytes) {
+            spare_band_lines.push_back(std::move(lines));
+        }
+    }
+}
+
+void BandedSink::mark_lines(std::size_t band) {
+    const auto recorded = static_cast<std::uint32_t>(lines_in(band));
+    if (recorded != lines_marked_[band]) {
+        bands_[band].push_back(line_run | recorded);
+        lines_marked_[band] = recorded;
+    }
+}
+
+void BandedSink::grow_bin(std::size_t band) {
+    std::vector<band_command::ThinLine>& lines = band_lines_[band];
+    const std::size_t count = lines_in(band);
+    if (count >= max_band_lines) {
+        flush();
+        return;
+    }
+    lines.resize(std::max(initial_band_lines, 2 * count));
+    bins_[band] = LineBin{lines.data() + count, lines.data() + lines.size()};
+}
+
+void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, int y0, int y1) {
+    using band_command::ThinLine;
+    std::uint32_t* const bottom = frame_.row(frame_.height - 1); // device row 0
+    const std::ptrdiff_t stride = frame_.stride;
+    for (const ThinLine& line : lines) {
+        const std::uint32_t argb = line.argb_dda | 0xFF000000u;
+        const LineAlgorithm algorithm =
+            line.argb_dda & ThinLine::dda ? LineAlgorithm::Dda : LineAlgorithm::Bresenham;
+        const int x = line.x();
+        const int y = line.y();
+        const int end_y = y + line.dy();
+        // A line that goes on into the bands below is drawn whole: they are drawn after this
+        // one, and each of them draws this line again in its order, so what it wrote there
+        // is overwritten as it should be (by the clear, by the line itself or by what follows).
+        if (std::max(y, end_y) <= y1) {
+            raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), line.dy(),
+                                       algorithm, argb);
+            continue;
+        }
+        // Into the bands above, which are drawn: the steps of the line's walk inside this
+        // band's rows (its columns are inside the clip box).
+        const raster::LineWalk walk = raster::line_walk(x, y, x + line.dx(), end_y, algorithm);
+        const raster::StepRange range =
+            raster::steps_inside(walk, raster::WideBox{clip_.x0, y0, clip_.x1, y1});
+        raster::walk_line(walk, range, [&](std::int64_t px, std::int64_t py, std::int64_t) {
+            bottom[px - py * stride] = argb;
+        });
     }
 }
 
@@ -96,12 +198,16 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
     const int first = (bounds.y0 - first_row_) / how_.band_rows;
     const int last = std::min((bounds.y1 - first_row_) / how_.band_rows, band_count_ - 1);
     for (int b = first; b <= last; ++b) {
+        mark_lines(static_cast<std::size_t>(b));
         bands_[static_cast<std::size_t>(b)].push_back(index);
     }
     if (how_.banding == Banding::Auto && probed_ < how_.probe) {
         const double w = bounds.x1 - bounds.x0 + 1.0;
         const double h = bounds.y1 - bounds.y0 + 1.0;
-        probe_work_ += work == Work::Fill ? w * h * 0.5 : work == Work::Outline ? w + h : 0.0;
+        probe_work_ += work == Work::Fill        ? w * h * 0.5
+                       : work == Work::Outline   ? w + h
+                       : work == Work::ShortLine ? how_.work_threshold
+                                                 : 0.0;
         if (++probed_ == how_.probe) {
             probe_done();
             return;
@@ -135,6 +241,8 @@ void BandedSink::probe_done() {
         points_.clear();
         chars_.clear();
         direct_ = true;
+    } else {
+        thin_lines_ = !band_of_row_.empty();
     }
 }
 
@@ -151,17 +259,29 @@ void BandedSink::flush() {
             }
         }
         std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];
-        if (list.empty()) {
+        std::vector<band_command::ThinLine>& lines = band_lines_[static_cast<std::size_t>(b)];
+        if (list.empty() && lines_in(static_cast<std::size_t>(b)) == 0) {
             continue;
         }
         raster::Canvas canvas(frame_,
                               intersect(clip_, raster::DeviceBox{0, y0, frame_.width - 1, y1}));
         RasterSink sink(canvas, clip_rect_, LinePath::Fast);
         const Player player{sink, points_.data(), chars_.data()};
-        for (const std::uint32_t index : list) {
-            std::visit(player, commands_[index]);
+        std::size_t lines_drawn = 0;
+        for (const std::uint32_t entry : list) {
+            if (entry & line_run) {
+                const std::size_t to = entry & ~line_run;
+                draw_thin_lines({lines.data() + lines_drawn, to - lines_drawn}, y0, y1);
+                lines_drawn = to;
+            } else {
+                std::visit(player, commands_[entry]);
+            }
         }
+        const std::size_t recorded = lines_in(static_cast<std::size_t>(b));
+        draw_thin_lines({lines.data() + lines_drawn, recorded - lines_drawn}, y0, y1);
         list.clear();
+        bins_[static_cast<std::size_t>(b)].next = lines.data();
+        lines_marked_[static_cast<std::size_t>(b)] = 0;
     }
     cleared_ = true;
     commands_.clear();
@@ -175,13 +295,14 @@ void BandedSink::finish() {
     }
 }
 
-void BandedSink::polyline(std::span<const Point> points, raster::PolylineClosure closure,
-                          const raster::Stroke& stroke, int& phase) {
+void BandedSink::polyline_general(std::span<const Point> points, raster::PolylineClosure closure,
+                                  const raster::Stroke& stroke, int& phase) {
     if (direct_) {
         direct_sink_.polyline(points, closure, stroke, phase);
         return;
     }
     const int phase_in = phase;
+    Work work = Work::Line;
     // The walk carries the phase on to the next line: stroke_line's rule for one solid thin
     // segment between exact end points, else the rasterizer itself on an empty clip box (the
     // phase does not depend on the clip box).
@@ -191,6 +312,10 @@ void BandedSink::polyline(std::span<const Point> points, raster::PolylineClosure
         const std::int64_t dy = floor_to_int(points[1].y) - floor_to_int(points[0].y);
         const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
         phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
+        if (stroke.color.opaque() && steps <= short_line_steps && !band_of_row_.empty() &&
+            inside(points[0], points[1])) {
+            work = Work::ShortLine;
+        }
     } else {
         raster::stroke_polyline(nowhere_, points, closure, stroke, phase);
     }
@@ -204,7 +329,7 @@ void BandedSink::polyline(std::span<const Point> points, raster::PolylineClosure
     const std::uint32_t first = keep_points(points);
     record(band_command::Polyline{first, static_cast<std::uint32_t>(points.size()), closure, stroke,
                                   phase_in},
-           b, Work::Line);
+           b, work);
 }
 
 void BandedSink::shape(std::span<const Point> points, raster::PolylineClosure closure,

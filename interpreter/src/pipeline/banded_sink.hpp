@@ -15,6 +15,7 @@
 #include "pipeline/raster_sink.hpp"
 #include "pipeline/segment_walker.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -75,6 +76,22 @@ struct Text {
     Color color;
 };
 
+// An opaque solid 1-pixel line whose end pixels lie in the clip box, recorded by itself (not as
+// a BandCommand) in the lists of lines of the bands it meets: its first pixel, the offset to
+// its last, and its colour, whose alpha byte (0xFF for every such line) holds the algorithm.
+// 12 bytes: W2's 100,000 short lines record in 1.2 MB.
+struct ThinLine {
+    std::uint32_t xy;       // x | y << 16
+    std::uint32_t offset;   // (dx | dy << 16) as 16-bit two's complements
+    std::uint32_t argb_dda; // the colour's low 24 bits; bit 24: DDA (else Bresenham)
+
+    static constexpr std::uint32_t dda = 1u << 24;
+    int x() const { return static_cast<int>(xy & 0xFFFFu); }
+    int y() const { return static_cast<int>(xy >> 16); }
+    int dx() const { return static_cast<std::int16_t>(offset & 0xFFFFu); }
+    int dy() const { return static_cast<std::int16_t>(offset >> 16); }
+};
+
 } // namespace band_command
 
 using BandCommand = std::variant<band_command::Polyline, band_command::Shape,
@@ -89,12 +106,23 @@ public:
     // background before anything is drawn on it.
     BandedSink(PixelView frame, const raster::DeviceBox& clip, const clip::ClipRect& clip_rect,
                Color background, const BandedDraw& how);
+    ~BandedSink();
     BandedSink(const BandedSink&) = delete;
     BandedSink& operator=(const BandedSink&) = delete;
 
     void pick_id(std::int32_t) {}
+    // The line instruction's case (two points, opaque solid 1-pixel stroke, both end pixels in
+    // the clip box) is recorded inline as a ThinLine once the picture is drawn in bands.
     void polyline(std::span<const Point> points, raster::PolylineClosure closure,
-                  const raster::Stroke& stroke, int& phase);
+                  const raster::Stroke& stroke, int& phase) {
+        if (thin_lines_ && points.size() == 2 && closure == raster::PolylineClosure::Open &&
+            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque() &&
+            inside(points[0], points[1])) {
+            record_thin_line(points[0], points[1], stroke, phase);
+            return;
+        }
+        polyline_general(points, closure, stroke, phase);
+    }
     void shape(std::span<const Point> points, raster::PolylineClosure closure,
                const raster::Stroke& stroke);
     void area(std::span<const Point> points, const AreaStyle& style);
@@ -128,7 +156,61 @@ private:
     // the box, a conic outline w + h; lines, text and markers nothing, since they gain nothing
     // from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows, W2 3.7x: their rows
     // are scattered or few, and each band a line crosses clips it again).
-    enum class Work : std::uint8_t { Line, Outline, Fill };
+    // A short line (ShortLine: a thin opaque line in the clip box of at most short_line_steps
+    // steps) counts as work_threshold pixels: W2's lines gain from the bands once they are
+    // recorded as ThinLines (their stores hit L2 instead of a slow L3), W1's long ones do not.
+    enum class Work : std::uint8_t { Line, ShortLine, Outline, Fill };
+    static constexpr std::int64_t short_line_steps = 32;
+
+    // Whether a and b name pixels of the clip box (false for NaN; inside a box of non-negative
+    // pixels floor is truncation). Without branches: 8 compares, 1 unpredictable branch.
+    bool inside(Point a, Point b) const {
+        return (a.x >= x_begin_) & (a.x < x_end_) & (a.y >= y_begin_) & (a.y < y_end_) &
+               (b.x >= x_begin_) & (b.x < x_end_) & (b.y >= y_begin_) & (b.y < y_end_);
+    }
+    [[gnu::always_inline]] void record_thin_line(Point a, Point b, const raster::Stroke& stroke,
+                                                 int& phase) {
+        const auto x0 = static_cast<int>(a.x);
+        const auto y0 = static_cast<int>(a.y);
+        const auto y1 = static_cast<int>(b.y);
+        const int dx = static_cast<int>(b.x) - x0;
+        const int dy = y1 - y0;
+        const int steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+        phase = ((phase & 15) + steps + 1) & 15;
+        const std::size_t first = band_of_row_[static_cast<std::size_t>(std::min(y0, y1))];
+        const std::size_t last = band_of_row_[static_cast<std::size_t>(std::max(y0, y1))];
+        const band_command::ThinLine line{
+            static_cast<std::uint32_t>(x0) | static_cast<std::uint32_t>(y0) << 16,
+            (static_cast<std::uint32_t>(dx) & 0xFFFFu) | static_cast<std::uint32_t>(dy) << 16,
+            (stroke.color.argb & 0xFFFFFFu) |
+                (stroke.algorithm == LineAlgorithm::Dda ? band_command::ThinLine::dda : 0u)};
+        append_line(first, line);
+        for (std::size_t band = first + 1; band <= last; ++band) {
+            append_line(band, line);
+        }
+    }
+    // A band's ThinLines: storage (its size the capacity) and the next free place.
+    struct LineBin {
+        band_command::ThinLine* next = nullptr;
+        band_command::ThinLine* end = nullptr;
+    };
+    [[gnu::always_inline]] void append_line(std::size_t band, const band_command::ThinLine& line) {
+        LineBin* bin = &bins_[band];
+        if (bin->next == bin->end) [[unlikely]] {
+            grow_bin(band); // or flush
+        }
+        *bin->next++ = line;
+    }
+    void grow_bin(std::size_t band);
+    std::size_t lines_in(std::size_t band) const {
+        return static_cast<std::size_t>(bins_[band].next - band_lines_[band].data());
+    }
+    void polyline_general(std::span<const Point> points, raster::PolylineClosure closure,
+                          const raster::Stroke& stroke, int& phase);
+    // Some of the ThinLines of the band of device rows y0 … y1, drawn in it (or further down).
+    void draw_thin_lines(std::span<const band_command::ThinLine> lines, int y0, int y1);
+    // Before a command joins a band's list: the band's lines recorded so far come first.
+    void mark_lines(std::size_t band);
 
     // Records the command if its bounds meet the clip box; work: what its pixel count is like.
     void record(const BandCommand& command, const DeviceBounds& bounds, Work work);
@@ -153,9 +235,24 @@ private:
     std::vector<BandCommand> commands_;
     std::vector<Point> points_;
     std::vector<char> chars_;
-    std::vector<std::vector<std::uint32_t>> bands_; // command indices per band, in order
-    std::size_t probed_ = 0;                        // commands seen by the probe so far
-    double probe_work_ = 0.0;                       // their estimated pixels
+    // Per band, in order: command indices, and (with line_run set) "the band's ThinLines up
+    // to this count"; the band's ThinLines after the last such entry are drawn after its list.
+    std::vector<std::vector<std::uint32_t>> bands_;
+    static constexpr std::uint32_t line_run = 1u << 31;
+    std::vector<std::vector<band_command::ThinLine>> band_lines_;
+    std::vector<std::uint32_t> lines_marked_; // per band: its ThinLines before its last entry
+    // The band of each device row (0 … last_row_; those below first_row_ are not drawn).
+    std::vector<std::uint16_t> band_of_row_;
+    std::vector<LineBin> bins_;
+    // ThinLines are recorded once the picture is drawn in bands (after the probe with
+    // Banding::Auto) in a frame whose pixels fit their 16-bit fields.
+    bool thin_lines_ = false;
+    double x_begin_ = 0.0;
+    double x_end_ = 0.0;
+    double y_begin_ = 0.0;
+    double y_end_ = 0.0;
+    std::size_t probed_ = 0;  // commands seen by the probe so far
+    double probe_work_ = 0.0; // their estimated pixels
 };
 
 } // namespace df::pipeline
