@@ -148,6 +148,13 @@ void BandedSink::grow_bin(std::size_t band) {
     bins_[band] = LineBin{lines.data() + count, lines.data() + lines.size()};
 }
 
+void BandedSink::append_across(std::size_t first, std::size_t last,
+                               const band_command::ThinLine& line) {
+    for (std::size_t band = first; band <= last; ++band) {
+        append_line(band, line);
+    }
+}
+
 void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, int y0, int y1) {
     using band_command::ThinLine;
     std::uint32_t* const bottom = frame_.row(frame_.height - 1); // device row 0

@@ -184,10 +184,11 @@ private:
             (static_cast<std::uint32_t>(dx) & 0xFFFFu) | static_cast<std::uint32_t>(dy) << 16,
             (stroke.color.argb & 0xFFFFFFu) |
                 (stroke.algorithm == LineAlgorithm::Dda ? band_command::ThinLine::dda : 0u)};
-        append_line(first, line);
-        for (std::size_t band = first + 1; band <= last; ++band) {
-            append_line(band, line);
+        if (first != last) [[unlikely]] {
+            append_across(first, last, line); // W2: 9 % of the lines
+            return;
         }
+        append_line(first, line);
     }
     // A band's ThinLines: storage (its size the capacity) and the next free place.
     struct LineBin {
@@ -202,6 +203,7 @@ private:
         *bin->next++ = line;
     }
     void grow_bin(std::size_t band);
+    void append_across(std::size_t first, std::size_t last, const band_command::ThinLine& line);
     std::size_t lines_in(std::size_t band) const {
         return static_cast<std::size_t>(bins_[band].next - band_lines_[band].data());
     }
