@@ -79,20 +79,6 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
     last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
     band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
     bands_.resize(static_cast<std::size_t>(band_count_));
-    band_lines_.resize(static_cast<std::size_t>(band_count_));
-    for (std::vector<band_command::ThinLine>& lines : band_lines_) {
-        if (spare_band_lines.empty()) {
-            break;
-        }
-        lines = std::move(spare_band_lines.back());
-        spare_band_lines.pop_back();
-    }
-    bins_.resize(static_cast<std::size_t>(band_count_));
-    for (std::size_t b = 0; b < bins_.size(); ++b) {
-        std::vector<band_command::ThinLine>& lines = band_lines_[b];
-        bins_[b] = LineBin{lines.data(), lines.data() + lines.size()};
-    }
-    lines_marked_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
         direct_ = true;
@@ -107,13 +93,35 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         x_end_ = lines_box.x1 + 1.0;
         y_begin_ = lines_box.y0;
         y_end_ = lines_box.y1 + 1.0;
-        band_of_row_.resize(static_cast<std::size_t>(last_row_ + 1));
-        for (int y = first_row_; y <= last_row_; ++y) {
-            band_of_row_[static_cast<std::size_t>(y)] =
-                static_cast<std::uint16_t>((y - first_row_) / how_.band_rows);
+        thin_lines_fit_ = true;
+        if (how_.banding == Banding::Always || how_.probe == 0) {
+            start_thin_lines();
         }
-        thin_lines_ = how_.banding == Banding::Always || how_.probe == 0;
     }
+}
+
+void BandedSink::start_thin_lines() {
+    const auto bands = static_cast<std::size_t>(band_count_);
+    band_of_row_.resize(static_cast<std::size_t>(last_row_ + 1));
+    for (int y = first_row_; y <= last_row_; ++y) {
+        band_of_row_[static_cast<std::size_t>(y)] =
+            static_cast<std::uint16_t>((y - first_row_) / how_.band_rows);
+    }
+    band_lines_.resize(bands);
+    for (std::vector<band_command::ThinLine>& lines : band_lines_) {
+        if (spare_band_lines.empty()) {
+            break;
+        }
+        lines = std::move(spare_band_lines.back());
+        spare_band_lines.pop_back();
+    }
+    bins_.resize(bands);
+    for (std::size_t b = 0; b < bands; ++b) {
+        std::vector<band_command::ThinLine>& lines = band_lines_[b];
+        bins_[b] = LineBin{lines.data(), lines.data() + lines.size()};
+    }
+    lines_marked_.resize(bands);
+    thin_lines_ = true;
 }
 
 BandedSink::~BandedSink() {
@@ -205,7 +213,9 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
     const int first = (bounds.y0 - first_row_) / how_.band_rows;
     const int last = std::min((bounds.y1 - first_row_) / how_.band_rows, band_count_ - 1);
     for (int b = first; b <= last; ++b) {
-        mark_lines(static_cast<std::size_t>(b));
+        if (thin_lines_) {
+            mark_lines(static_cast<std::size_t>(b));
+        }
         bands_[static_cast<std::size_t>(b)].push_back(index);
     }
     if (how_.banding == Banding::Auto && probed_ < how_.probe) {
@@ -248,8 +258,8 @@ void BandedSink::probe_done() {
         points_.clear();
         chars_.clear();
         direct_ = true;
-    } else {
-        thin_lines_ = !band_of_row_.empty();
+    } else if (thin_lines_fit_) {
+        start_thin_lines();
     }
 }
 
@@ -266,29 +276,32 @@ void BandedSink::flush() {
             }
         }
         std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];
-        std::vector<band_command::ThinLine>& lines = band_lines_[static_cast<std::size_t>(b)];
-        if (list.empty() && lines_in(static_cast<std::size_t>(b)) == 0) {
+        const std::size_t recorded = thin_lines_ ? lines_in(static_cast<std::size_t>(b)) : 0;
+        if (list.empty() && recorded == 0) {
             continue;
         }
         raster::Canvas canvas(frame_,
                               intersect(clip_, raster::DeviceBox{0, y0, frame_.width - 1, y1}));
         RasterSink sink(canvas, clip_rect_, LinePath::Fast);
         const Player player{sink, points_.data(), chars_.data()};
+        band_command::ThinLine* const lines =
+            thin_lines_ ? band_lines_[static_cast<std::size_t>(b)].data() : nullptr;
         std::size_t lines_drawn = 0;
         for (const std::uint32_t entry : list) {
             if (entry & line_run) {
                 const std::size_t to = entry & ~line_run;
-                draw_thin_lines({lines.data() + lines_drawn, to - lines_drawn}, y0, y1);
+                draw_thin_lines({lines + lines_drawn, to - lines_drawn}, y0, y1);
                 lines_drawn = to;
             } else {
                 std::visit(player, commands_[entry]);
             }
         }
-        const std::size_t recorded = lines_in(static_cast<std::size_t>(b));
-        draw_thin_lines({lines.data() + lines_drawn, recorded - lines_drawn}, y0, y1);
         list.clear();
-        bins_[static_cast<std::size_t>(b)].next = lines.data();
-        lines_marked_[static_cast<std::size_t>(b)] = 0;
+        if (thin_lines_) {
+            draw_thin_lines({lines + lines_drawn, recorded - lines_drawn}, y0, y1);
+            bins_[static_cast<std::size_t>(b)].next = lines;
+            lines_marked_[static_cast<std::size_t>(b)] = 0;
+        }
     }
     cleared_ = true;
     commands_.clear();
@@ -319,7 +332,7 @@ void BandedSink::polyline_general(std::span<const Point> points, raster::Polylin
         const std::int64_t dy = floor_to_int(points[1].y) - floor_to_int(points[0].y);
         const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
         phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
-        if (stroke.color.opaque() && steps <= short_line_steps && !band_of_row_.empty() &&
+        if (stroke.color.opaque() && steps <= short_line_steps && thin_lines_fit_ &&
             inside(points[0], points[1])) {
             work = Work::ShortLine;
         }

@@ -207,6 +207,8 @@ private:
     std::size_t lines_in(std::size_t band) const {
         return static_cast<std::size_t>(bins_[band].next - band_lines_[band].data());
     }
+    // From here on (the picture is drawn in bands) ThinLines are recorded.
+    void start_thin_lines();
     void polyline_general(std::span<const Point> points, raster::PolylineClosure closure,
                           const raster::Stroke& stroke, int& phase);
     // Some of the ThinLines of the band of device rows y0 … y1, drawn in it (or further down).
@@ -249,6 +251,7 @@ private:
     // ThinLines are recorded once the picture is drawn in bands (after the probe with
     // Banding::Auto) in a frame whose pixels fit their 16-bit fields.
     bool thin_lines_ = false;
+    bool thin_lines_fit_ = false; // whether the frame and the clip box allow them
     double x_begin_ = 0.0;
     double x_end_ = 0.0;
     double y_begin_ = 0.0;
