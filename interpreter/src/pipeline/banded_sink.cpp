@@ -156,6 +156,19 @@ void BandedSink::grow_bin(std::size_t band) {
     bins_[band] = LineBin{lines.data() + count, lines.data() + lines.size()};
 }
 
+bool BandedSink::skipped_beyond(Point a, Point b, int& phase) const {
+    const bool beyond = (a.y < y_begin_ && b.y < y_begin_) || (a.y >= y_end_ && b.y >= y_end_) ||
+                        (a.x < x_begin_ && b.x < x_begin_) || (a.x >= x_end_ && b.x >= x_end_);
+    if (!beyond || !exact(a) || !exact(b)) {
+        return false;
+    }
+    const std::int64_t dx = floor_to_int(b.x) - floor_to_int(a.x);
+    const std::int64_t dy = floor_to_int(b.y) - floor_to_int(a.y);
+    const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+    phase = static_cast<int>(((phase & 15) + steps + 1) & 15);
+    return true;
+}
+
 void BandedSink::append_across(std::size_t first, std::size_t last,
                                const band_command::ThinLine& line) {
     for (std::size_t band = first; band <= last; ++band) {

@@ -115,11 +115,15 @@ public:
     // the clip box) is recorded inline as a ThinLine once the picture is drawn in bands.
     void polyline(std::span<const Point> points, raster::PolylineClosure closure,
                   const raster::Stroke& stroke, int& phase) {
-        if (thin_lines_ && points.size() == 2 && closure == raster::PolylineClosure::Open &&
-            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque() &&
-            inside(points[0], points[1])) {
-            record_thin_line(points[0], points[1], stroke, phase);
-            return;
+        if (thin_lines_fit_ && points.size() == 2 && closure == raster::PolylineClosure::Open &&
+            stroke.mask == 0xFFFF && stroke.width <= 1) {
+            if (thin_lines_ && stroke.color.opaque() && inside(points[0], points[1])) {
+                record_thin_line(points[0], points[1], stroke, phase);
+                return;
+            }
+            if (!direct_ && skipped_beyond(points[0], points[1], phase)) {
+                return;
+            }
         }
         polyline_general(points, closure, stroke, phase);
     }
@@ -207,6 +211,10 @@ private:
     std::size_t lines_in(std::size_t band) const {
         return static_cast<std::size_t>(bins_[band].next - band_lines_[band].data());
     }
+    // Whether the solid thin line from a to b lies wholly beyond one side of the clip box (as
+    // half the lines do in one thread's rows of a frame drawn on two); then only the phase is
+    // run on, without bounding the line (W2 on two threads: 1.2x slower with the bounds).
+    bool skipped_beyond(Point a, Point b, int& phase) const;
     // From here on (the picture is drawn in bands) ThinLines are recorded.
     void start_thin_lines();
     void polyline_general(std::span<const Point> points, raster::PolylineClosure closure,
