@@ -6,8 +6,9 @@
 // list into a RasterSink whose canvas is clipped to the band. draw_segments gives the same
 // pixels inside any clip box, so the banded picture is the whole one exactly. A flood or
 // boundary fill reads the picture: it flushes, is drawn on the whole clip box, and recording
-// goes on. With Banding::Auto a picture whose first primitives write few pixels each (short
-// lines, small stars: walk-bound, not cache-bound) is drawn directly after that probe.
+// goes on. With Banding::Auto a picture whose first primitives write few pixels each (long
+// lines, small stars: walk-bound, not cache-bound) is drawn directly after that probe. Short
+// opaque thin lines inside the clip box are recorded apart, as 12-byte ThinLines per band.
 #pragma once
 
 #include "pipeline/bounds_sink.hpp"
@@ -157,9 +158,9 @@ private:
         return bounds.bounds();
     }
     // What the probe counts of a command's pixels, from its box (w x h): a fill about half of
-    // the box, a conic outline w + h; lines, text and markers nothing, since they gain nothing
-    // from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows, W2 3.7x: their rows
-    // are scattered or few, and each band a line crosses clips it again).
+    // the box, a conic outline w + h; other lines, text and markers nothing, since they gain
+    // nothing from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows: their rows are
+    // scattered or few, and each band a line crosses clips it again).
     // A short line (ShortLine: a thin opaque line in the clip box of at most short_line_steps
     // steps) counts as work_threshold pixels: W2's lines gain from the bands once they are
     // recorded as ThinLines (their stores hit L2 instead of a slow L3), W1's long ones do not.
