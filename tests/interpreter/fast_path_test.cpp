@@ -452,3 +452,266 @@ TEST_CASE("Opaque bars draw the pixels of the polygon fill of their corners") {
         REQUIRE(fast == reference);
     }
 }
+
+namespace {
+
+using df::raster::FillRule;
+using Contour = std::vector<Point>;
+
+// The scan conversion as it was before the fixed-point edge step, written plainly: every row,
+// every edge's crossing by its division, sorted, then runs between crossings by the rule
+// (ceil(x - 0.5) clamped to the clip columns, as the scanner rounds). The rows' pixels as one
+// flag per pixel of the clip box, bottom row first.
+std::vector<char> division_pixels(const std::vector<Contour>& contours, FillRule rule,
+                                  DeviceBox clip) {
+    const auto width = static_cast<std::size_t>(clip.x1 - clip.x0 + 1);
+    const auto height = static_cast<std::size_t>(clip.y1 - clip.y0 + 1);
+    std::vector<char> pixels(width * height, 0);
+    for (const Contour& c : contours) {
+        for (const Point p : c) {
+            if (!(std::abs(p.x) <= 1e150 && std::abs(p.y) <= 1e150)) {
+                return pixels;
+            }
+        }
+    }
+    const auto pixel_of = [&](double x) {
+        const double t = x - 0.5;
+        if (!(t > clip.x0)) {
+            return clip.x0;
+        }
+        if (t > clip.x1) {
+            return clip.x1 + 1;
+        }
+        return static_cast<int>(std::ceil(t));
+    };
+    struct Crossing {
+        double x;
+        int winding;
+    };
+    std::vector<Crossing> crossings;
+    for (int y = clip.y0; y <= clip.y1; ++y) {
+        const double yc = y + 0.5;
+        crossings.clear();
+        for (const Contour& c : contours) {
+            for (std::size_t i = 0; i < c.size(); ++i) {
+                const Point a = c[i];
+                const Point b = c[(i + 1) % c.size()];
+                const Point low = a.y < b.y ? a : b;
+                const Point high = a.y < b.y ? b : a;
+                if (a.y != b.y && low.y < yc && yc <= high.y) {
+                    const double x = low.x + ((yc - low.y) * (high.x - low.x)) / (high.y - low.y);
+                    crossings.push_back({x, a.y < b.y ? 1 : -1});
+                }
+            }
+        }
+        std::sort(crossings.begin(), crossings.end(),
+                  [](const Crossing& p, const Crossing& q) { return p.x < q.x; });
+        const auto mark = [&](double from, double to) {
+            for (int x = pixel_of(from); x < pixel_of(to); ++x) {
+                pixels[static_cast<std::size_t>(y - clip.y0) * width +
+                       static_cast<std::size_t>(x - clip.x0)] = 1;
+            }
+        };
+        int winding = 0;
+        for (std::size_t i = 0; i < crossings.size(); ++i) {
+            if (rule == FillRule::EvenOdd) {
+                if (i % 2 == 1) {
+                    mark(crossings[i - 1].x, crossings[i].x);
+                }
+                continue;
+            }
+            const int before = winding;
+            winding += crossings[i].winding;
+            if (before != 0) {
+                mark(crossings[i - 1].x, crossings[i].x);
+            }
+        }
+    }
+    return pixels;
+}
+
+// The scanner's runs as the same flags; false if a run is empty, outside the clip box, not
+// increasing, or on a row twice.
+bool scanner_pixels(const std::vector<Contour>& contours, FillRule rule, DeviceBox clip,
+                    std::vector<char>& pixels) {
+    const auto width = static_cast<std::size_t>(clip.x1 - clip.x0 + 1);
+    const auto height = static_cast<std::size_t>(clip.y1 - clip.y0 + 1);
+    pixels.assign(width * height, 0);
+    const std::vector<std::span<const Point>> spans(contours.begin(), contours.end());
+    thread_local df::raster::ScanlineScanner scanner;
+    bool ordered = true;
+    int last_y = clip.y0 - 1;
+    int last_x = 0;
+    df::raster::scan_polygon(scanner, spans, rule, clip, [&](int y, int x0, int x1) {
+        if (y < clip.y0 || y > clip.y1 || x0 < clip.x0 || x1 > clip.x1 || x0 > x1 || y < last_y ||
+            (y == last_y && x0 <= last_x)) {
+            ordered = false;
+            return;
+        }
+        last_y = y;
+        last_x = x1;
+        for (int x = x0; x <= x1; ++x) {
+            pixels[static_cast<std::size_t>(y - clip.y0) * width +
+                   static_cast<std::size_t>(x - clip.x0)] = 1;
+        }
+    });
+    return ordered;
+}
+
+// Vertices of one of the kinds that make the fixed-point step's life hard: arbitrary doubles,
+// integers and pixel centres (exact ties), nearly horizontal and nearly vertical edges,
+// horizontal and vertical ones, edges hugging a pixel boundary within a few ulps over many
+// rows, ends beyond the stepped range, coordinates near 2^29 and huge ones.
+Contour random_contour(SplitMix64& random, DeviceBox clip) {
+    const double w = clip.x1 - clip.x0 + 1;
+    const double h = clip.y1 - clip.y0 + 1;
+    const double x0 = clip.x0;
+    const double y0 = clip.y0;
+    const auto any_x = [&] {
+        return random.uniform(x0 - 0.2 * w, x0 + 1.2 * w);
+    };
+    const auto any_y = [&] {
+        return random.uniform(y0 - 0.2 * h, y0 + 1.2 * h);
+    };
+    const int n = random.range(3, 12);
+    Contour c;
+    switch (random.range(0, 7)) {
+    case 0: // arbitrary doubles, as W3
+        for (int i = 0; i < n; ++i) {
+            c.push_back({any_x(), any_y()});
+        }
+        break;
+    case 1: // integers and pixel centres, and halves of them
+        for (int i = 0; i < n; ++i) {
+            const double scale = random.range(0, 1) == 0 ? 1.0 : 0.5;
+            const double offset = random.range(0, 1) == 0 ? 0.0 : 0.5;
+            c.push_back({std::round(any_x() / scale) * scale + offset,
+                         std::round(any_y() / scale) * scale + offset});
+        }
+        break;
+    case 2: { // a walk of steep, flat, horizontal and vertical steps
+        Point p{any_x(), any_y()};
+        for (int i = 0; i < n; ++i) {
+            c.push_back(p);
+            const double tiny = std::ldexp(1.0, -random.range(10, 60));
+            switch (random.range(0, 3)) {
+            case 0:
+                p = {p.x + random.uniform(-w, w), p.y + random.uniform(-tiny, tiny)};
+                break;
+            case 1:
+                p = {p.x + random.uniform(-tiny, tiny), p.y + random.uniform(-h, h)};
+                break;
+            case 2:
+                p = {p.x + random.uniform(-w, w), p.y};
+                break;
+            default:
+                p = {p.x, p.y + random.uniform(-h, h)};
+                break;
+            }
+        }
+        break;
+    }
+    case 3: { // tall edges a few ulps from a pixel boundary, drifting by less than an ulp a row
+        for (int i = 0; i < n; ++i) {
+            const double boundary = std::floor(any_x()) + 0.5;
+            const double off = random.range(-4, 4) * std::ldexp(boundary, -52);
+            c.push_back({boundary + off, random.range(0, 1) == 0 ? y0 - 1 : y0 + h + 1});
+            c.push_back({boundary + off + random.range(-4, 4) * std::ldexp(1.0, -45),
+                         random.range(0, 1) == 0 ? y0 - 1 : y0 + h + 1});
+        }
+        break;
+    }
+    case 4: // slopes of small integer ratios through pixel centres: exact ties on many rows
+        for (int i = 0; i < n; ++i) {
+            c.push_back({std::floor(any_x()) + 0.5 * random.range(0, 1),
+                         std::floor(any_y()) + 0.5 * random.range(0, 1)});
+        }
+        break;
+    case 5: // some ends far beyond the stepped range
+        for (int i = 0; i < n; ++i) {
+            const int kind = random.range(0, 5);
+            const double far = kind == 0 ? 1e9 : kind == 1 ? 1e14 : kind == 2 ? 0x1p29 : 0.0;
+            c.push_back({any_x() + (random.range(0, 1) == 0 ? far : -far), any_y()});
+        }
+        break;
+    case 6: // now and then a coordinate nothing may be drawn for
+        for (int i = 0; i < n; ++i) {
+            c.push_back({any_x(), any_y()});
+        }
+        c[static_cast<std::size_t>(random.range(0, n - 1))].x =
+            random.range(0, 1) == 0 ? 1e151 : std::nan("");
+        break;
+    default: // dyadic vertices of a fine grid
+        for (int i = 0; i < n; ++i) {
+            c.push_back({std::ldexp(std::round(std::ldexp(any_x(), 12)), -12),
+                         std::ldexp(std::round(std::ldexp(any_y(), 12)), -12)});
+        }
+        break;
+    }
+    return c;
+}
+
+constexpr int fill_size = 160;
+
+DeviceBox random_scan_clip(SplitMix64& random) {
+    switch (random.range(0, 5)) {
+    case 0: // tall and narrow: edges stepped over thousands of rows
+        return {random.range(-50, 50), random.range(-50, 50), random.range(50, 90),
+                random.range(1000, 3000)};
+    case 1: { // near x = 2^29, where the fixed point is widest
+        const int x = (1 << 29) - random.range(0, 200);
+        return {x, 0, x + random.range(0, 100), random.range(0, 100)};
+    }
+    case 2: { // near x = -2^29
+        const int x = -(1 << 29) - random.range(-100, 100);
+        return {x, -10, x + random.range(0, 100), random.range(0, 100)};
+    }
+    default: {
+        const int x = random.range(-100, 100);
+        const int y = random.range(-100, 100);
+        return {x, y, x + random.range(0, 200), y + random.range(0, 200)};
+    }
+    }
+}
+
+} // namespace
+
+TEST_CASE("The fixed-point edge step gives the pixels of a division per row") {
+    const std::uint64_t seed = 20261213;
+    SplitMix64 random{seed};
+    std::vector<char> fast;
+    for (int i = 0; i < 3000; ++i) {
+        const DeviceBox clip = random_scan_clip(random);
+        std::vector<Contour> contours(static_cast<std::size_t>(random.range(1, 3)));
+        for (Contour& c : contours) {
+            c = random_contour(random, clip);
+        }
+        const FillRule rule = random.range(0, 3) == 0 ? FillRule::NonZero : FillRule::EvenOdd;
+        CAPTURE(seed, i, clip.x0, clip.y0, clip.x1, clip.y1);
+        REQUIRE(scanner_pixels(contours, rule, clip, fast));
+        REQUIRE((fast == division_pixels(contours, rule, clip)));
+
+        // fill_polygon's own row loop, where the clip box meets a small frame.
+        const DeviceBox frame_clip{std::max(clip.x0, 0), std::max(clip.y0, 0),
+                                   std::min(clip.x1, fill_size - 1),
+                                   std::min(clip.y1, fill_size - 1)};
+        if (frame_clip.empty()) {
+            continue;
+        }
+        const Color color{random_color(random).argb | 0x404040u}; // unlike black when blended
+        Framebuffer fb(fill_size, fill_size, df::colors::black);
+        Canvas canvas(fb.view(), frame_clip);
+        const std::vector<std::span<const Point>> spans(contours.begin(), contours.end());
+        df::raster::fill_polygon(canvas, spans, rule, df::raster::Paint::solid(color));
+        const std::vector<char> expected = division_pixels(contours, rule, frame_clip);
+        const std::uint32_t painted = df::raster::blend_over(df::colors::black.argb, color.argb);
+        std::vector<char> filled;
+        for (int y = frame_clip.y0; y <= frame_clip.y1; ++y) {
+            for (int x = frame_clip.x0; x <= frame_clip.x1; ++x) {
+                filled.push_back(fb.at(x, fill_size - 1 - y) == painted ? 1 : 0);
+            }
+        }
+        CAPTURE(color.argb);
+        REQUIRE((filled == expected));
+    }
+}

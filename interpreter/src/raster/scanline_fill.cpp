@@ -1,8 +1,10 @@
 // Scan-line polygon fill: the edge table, the active edge list and the runs of each row.
-// Algorithm: seeds 000/001's scan-line fill. Invariants: edges_ is sorted by y_low; an edge is
-// active on the rows whose centre yc has y_low < yc <= y_high (so a vertex is counted once
-// where the contour goes on through it and twice or not at all where it turns back, as the
-// seed's two cases ask); active_ is sorted by crossing x before runs are made.
+// Algorithm: seeds 000/001's scan-line fill, with the seeds' incremental edge step (x += 1/m
+// per row) kept in 64-bit fixed point and checked against the division it replaces.
+// Invariants: edges_ is sorted by first_row; an edge is active on the rows whose centre yc has
+// y_low < yc <= y_high (so a vertex is counted once where the contour goes on through it and
+// twice or not at all where it turns back, as the seed's two cases ask); every active edge's
+// pixel is the one its division gives; active_ is sorted by pixel before runs are made.
 #include "raster/scanline_fill.hpp"
 
 #include <algorithm>
@@ -58,6 +60,9 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
     rule_ = rule;
     row_ = clip.y0;
     next_row_ = clip.y1 + 1;
+    first_end_ = std::numeric_limits<int>::max();
+    next_start_ = std::numeric_limits<int>::max();
+    next_event_ = std::numeric_limits<int>::max();
     if (clip.empty()) {
         return;
     }
@@ -76,8 +81,10 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
     // A row has at most one run per two edges: room for them all, so no push_back per run.
     runs_.resize(edges_.size() / 2 + 1);
     std::sort(edges_.begin(), edges_.end(),
-              [](const Edge& a, const Edge& b) { return a.y_low < b.y_low; });
-    next_row_ = first_row_after(edges_.front().y_low);
+              [](const Edge& a, const Edge& b) { return a.first_row < b.first_row; });
+    next_row_ = edges_.front().first_row;
+    next_start_ = next_row_;
+    next_event_ = next_row_;
 }
 
 void ScanlineScanner::add_contour(std::span<const Point> contour) {
@@ -99,7 +106,19 @@ void ScanlineScanner::add_contour(std::span<const Point> contour) {
         if (high.y < lowest || !(low.y < highest)) {
             continue;
         }
-        edges_.push_back({low.y, high.y, low.x, high.x - low.x, high.y - low.y, up ? 1 : -1});
+        // Row y is crossed when y_low < y + 0.5 <= y_high: the first is the smallest integer
+        // above y_low - 0.5, the last the largest at or below y_high - 0.5 (both subtractions
+        // round monotonically, and no integer lies strictly between a value and its rounding).
+        const int first = first_row_after(low.y);
+        const int last =
+            std::min(first_greater_clamped(high.y - 0.5, clip_.y0, clip_.y1 + 1) - 1, clip_.y1);
+        if (first > last) {
+            continue;
+        }
+        constexpr double limit = max_stepped_coordinate;
+        const bool steppable = std::abs(low.x) <= limit && std::abs(high.x) <= limit;
+        edges_.push_back({low.y, high.y, low.x, high.x - low.x, high.y - low.y, first, last,
+                          up ? 1 : -1, steppable});
     }
 }
 
@@ -107,47 +126,175 @@ int ScanlineScanner::first_row_after(double y) const {
     return first_greater_clamped(y - 0.5, clip_.y0, clip_.y1 + 1);
 }
 
-bool ScanlineScanner::next_row() {
+// The crossing's pixel as it is defined: the row centre's x on the edge by one division
+// (multiplying first makes it exact whenever it is representable and the product is, so
+// ties are decided exactly), then the first pixel whose centre is at or right of it.
+int ScanlineScanner::crossing_by_division(const Edge& e, int y) const {
+    const double yc = y + 0.5;
+    const double x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
+    return ceil_clamped(x - 0.5, clip_.x0, clip_.x1 + 1);
+}
+
+// An edge's first row: its pixel by the division, and the fixed-point state that steps it.
+//
+// Why a stepped pixel is the division's. Let X(yc) be the division's double and x*(yc) the
+// exact value of the same formula on the stored doubles (linear in yc, slope dx / dy). Four
+// roundings of relative error u = 2^-53 give |X - x*| <= E = u (4.02 |dx| + |x_low|) (for a
+// stepped row dy >= 1, so an underflow costs at most 2^-1074). x_fixed starts at
+// trunc(2^32 (X0 - 0.5)) and adds step = trunc(2^32 fl(dx / dy)) per row; after k rows it is
+// within 2^32 (E + 1.01 u |dx|) + 1 + k of 2^32 (x* - 0.5), so within
+// margin = 2^-21 (10 |dx| + 2 |x_low|) + 2 + k of 2^32 (X - 0.5) (X - 0.5 is exact for
+// |X| < 2^52). When x_fixed is farther than that from every multiple of 2^32, both lie
+// strictly between the same two multiples, and ceil(X - 0.5) = floor(x_fixed / 2^32) + 1.
+// Otherwise the row takes the division (about once in 10^7 crossings). Steppable edges keep
+// |x| <= 2^29, so |x_fixed| < 2^62 and |step| <= 2^62.
+ScanlineScanner::Active ScanlineScanner::first_crossing(std::uint32_t index, int y) const {
+    const Edge& e = edges_[index];
+    const double yc = y + 0.5;
+    const double x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
+    // x_fixed = 0 is within the margin: every row divides.
+    Active a{0, 0, 1, ceil_clamped(x - 0.5, clip_.x0, clip_.x1 + 1), e.last_row, index};
+    const int rows_after = e.last_row - y;
+    if (e.steppable && rows_after > 0) {
+        constexpr double one = 4294967296.0; // 2^32
+        const double margin =
+            std::ceil(0x1p-21 * (10.0 * std::abs(e.dx) + 2.0 * std::abs(e.x_low))) + 2.0 +
+            rows_after;
+        if (margin < 0x1p30) {
+            a.x_fixed = static_cast<std::int64_t>((x - 0.5) * one);
+            a.step = static_cast<std::int64_t>((e.dx / e.dy) * one);
+            a.margin = static_cast<std::uint32_t>(margin);
+        }
+    }
+    return a;
+}
+
+// Steps the active edges to row y (on which none ends); false if their order no longer holds.
+[[gnu::always_inline]] inline bool ScanlineScanner::step_active(int y) {
+    const int lo = clip_.x0;
+    const int hi = clip_.x1 + 1;
+    Active* const active = active_.data();
+    const std::size_t count = active_.size();
+    bool sorted = true;
+    int previous = std::numeric_limits<int>::min();
+    for (std::size_t i = 0; i < count; ++i) {
+        Active& a = active[i];
+        a.x_fixed += a.step;
+        const auto low = static_cast<std::uint32_t>(a.x_fixed);
+        int pixel;
+        if (static_cast<std::uint32_t>(low + a.margin) <= 2 * a.margin) [[unlikely]] {
+            pixel = crossing_by_division(edges_[a.edge], y);
+        } else {
+            pixel = static_cast<int>(std::clamp<std::int64_t>((a.x_fixed >> 32) + 1, lo, hi));
+        }
+        a.pixel = pixel;
+        sorted &= previous <= pixel;
+        previous = pixel;
+    }
+    return sorted;
+}
+
+// Brings active_ from row y - 1 (or from nothing) to row y, sorted by pixel. False when no
+// edge is active on row y; next_row_ is then the next row that may have one.
+[[gnu::always_inline]] inline bool ScanlineScanner::prepare_row(int y) {
+    if (y >= next_event_) [[unlikely]] {
+        return change_active(y);
+    }
+    if (!step_active(y)) {
+        sort_active(active_.size());
+    }
+    return true;
+}
+
+// prepare_row on a row where edges end or start.
+bool ScanlineScanner::change_active(int y) {
+    if (first_end_ < y) {
+        const auto ended = [y](const Active& a) {
+            return a.last_row < y;
+        };
+        active_.erase(std::remove_if(active_.begin(), active_.end(), ended), active_.end());
+        first_end_ = std::numeric_limits<int>::max();
+        for (const Active& a : active_) {
+            first_end_ = std::min(first_end_, a.last_row);
+        }
+    }
+    const std::size_t old = active_.size();
+    const bool sorted = step_active(y);
+    while (next_start_ <= y) {
+        const Active a = first_crossing(static_cast<std::uint32_t>(next_edge_), y);
+        assert(a.last_row >= y);
+        first_end_ = std::min(first_end_, a.last_row);
+        active_.push_back(a);
+        ++next_edge_;
+        next_start_ = next_edge_ < edges_.size() ? edges_[next_edge_].first_row
+                                                 : std::numeric_limits<int>::max();
+    }
+    next_event_ = first_end_ == std::numeric_limits<int>::max()
+                      ? next_start_
+                      : std::min(first_end_ + 1, next_start_);
+    if (active_.empty()) {
+        next_row_ = std::min(next_start_, clip_.y1 + 1);
+        return false;
+    }
+    if (!sorted || old != active_.size()) {
+        sort_active(old);
+    }
+    return true;
+}
+
+// Calls emit(y, x0, x1) for the runs of row y. A pixel x is in the run between crossings a and
+// b when a <= x + 0.5 < b, that is when pixel(a) <= x < pixel(b).
+template <class EmitRun>
+[[gnu::always_inline]] inline void ScanlineScanner::emit_runs(int y, EmitRun& emit) const {
+    const Active* const active = active_.data();
+    const std::size_t n = active_.size();
+    assert(n % 2 == 0); // every closed contour crosses a row an even number of times
+    if (rule_ == FillRule::EvenOdd) {
+        for (std::size_t i = 0; i + 1 < n; i += 2) {
+            const int first = active[i].pixel;
+            const int end = active[i + 1].pixel;
+            if (first < end) {
+                emit(y, first, end - 1);
+            }
+        }
+        return;
+    }
+    int winding = 0;
+    int start = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int before = winding;
+        winding += edges_[active[i].edge].winding;
+        if (before == 0) {
+            start = active[i].pixel;
+        } else if (winding == 0 && start < active[i].pixel) {
+            emit(y, start, active[i].pixel - 1);
+        }
+    }
+}
+
+template <class EmitRun>
+void ScanlineScanner::scan(EmitRun& emit) {
     while (next_row_ <= clip_.y1) {
         const int y = next_row_;
-        const double yc = y + 0.5;
-        const std::size_t old_count = active_.size();
-        while (next_edge_ < edges_.size() && edges_[next_edge_].y_low < yc) {
-            if (edges_[next_edge_].y_high >= yc) {
-                active_.push_back(
-                    {0.0, static_cast<std::uint32_t>(next_edge_), edges_[next_edge_].winding});
-            }
-            ++next_edge_;
+        if (prepare_row(y)) {
+            emit_runs(y, emit);
+            next_row_ = y + 1;
         }
-        // One pass drops the edges that ended and computes the crossings of the others.
-        // Multiplying before dividing makes the crossing exact whenever it is representable
-        // and the product is (small integer or dyadic vertices), so ties are decided exactly.
-        Crossing* const crossings = active_.data();
-        const Edge* const edges = edges_.data();
-        const std::size_t count = active_.size();
-        std::size_t kept = 0;
-        std::size_t kept_old = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint32_t index = crossings[i].edge;
-            const Edge& e = edges[index];
-            if (e.y_high < yc) {
-                continue;
-            }
-            crossings[kept] = crossings[i];
-            crossings[kept++].x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
-            kept_old = i < old_count ? kept : kept_old;
-        }
-        active_.resize(kept);
-        if (active_.empty()) {
-            if (next_edge_ == edges_.size()) {
-                next_row_ = clip_.y1 + 1;
-                return false;
-            }
-            next_row_ = std::max(y + 1, first_row_after(edges_[next_edge_].y_low));
+    }
+}
+
+bool ScanlineScanner::next_row() {
+    const auto keep = [this](int, int x0, int x1) {
+        assert(run_count_ < runs_.size());
+        runs_[run_count_++] = {x0, x1};
+    };
+    while (next_row_ <= clip_.y1) {
+        const int y = next_row_;
+        if (!prepare_row(y)) {
             continue;
         }
-        sort_active(kept_old);
-        make_runs();
+        run_count_ = 0;
+        emit_runs(y, keep);
         next_row_ = y + 1;
         if (run_count_ != 0) {
             row_ = y;
@@ -157,87 +304,69 @@ bool ScanlineScanner::next_row() {
     return false;
 }
 
+void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
+    assert(canvas.clip() == clip_ || edges_.empty());
+    if (!paint.patterned && paint.color.opaque()) {
+        // The runs are inside the clip box already.
+        const std::uint32_t argb = paint.color.argb;
+        const auto store = [&canvas, argb](int y, int x0, int x1) {
+            fill_pixels(canvas.row(y) + x0, x1 - x0 + 1, argb);
+        };
+        scan(store);
+        return;
+    }
+    const auto paint_span = [&canvas, &paint](int y, int x0, int x1) {
+        canvas.span(y, x0, x1, paint);
+    };
+    scan(paint_span);
+}
+
 // active_[0, old) keeps last row's order, which edge crossings between the rows disturb only
 // a little: insertion sort, with a budget of moves beyond which std::sort is cheaper. The
-// edges that became active on this row are sorted on their own and merged in.
+// edges that became active on this row are sorted on their own and merged in. Sorting by the
+// pixel rather than the crossing gives the same runs: the pixel is monotone in the crossing.
 void ScanlineScanner::sort_active(std::size_t old) {
-    const auto by_x = [](const Crossing& a, const Crossing& b) {
-        return a.x < b.x;
+    const auto by_pixel = [](const Active& a, const Active& b) {
+        return a.pixel < b.pixel;
     };
     const auto old_end = active_.begin() + static_cast<std::ptrdiff_t>(old);
-    Crossing* const a = active_.data();
+    Active* const a = active_.data();
     const std::size_t budget = 4 * old + 64;
     std::size_t moves = 0;
     for (std::size_t i = 1; i < old; ++i) {
-        if (!(a[i].x < a[i - 1].x)) {
+        if (!(a[i].pixel < a[i - 1].pixel)) {
             continue;
         }
         if (moves > budget) {
-            std::sort(a, a + old, by_x);
+            std::sort(a, a + old, by_pixel);
             break;
         }
-        const Crossing c = a[i];
+        const Active c = a[i];
         std::size_t j = i;
         do {
             a[j] = a[j - 1];
             --j;
             ++moves;
-        } while (j > 0 && c.x < a[j - 1].x);
+        } while (j > 0 && c.pixel < a[j - 1].pixel);
         a[j] = c;
     }
     if (old == active_.size()) {
         return;
     }
-    std::sort(old_end, active_.end(), by_x);
+    std::sort(old_end, active_.end(), by_pixel);
     if (old == 0) {
         return;
     }
     merged_.resize(active_.size());
-    std::merge(active_.begin(), old_end, old_end, active_.end(), merged_.begin(), by_x);
+    std::merge(active_.begin(), old_end, old_end, active_.end(), merged_.begin(), by_pixel);
     active_.swap(merged_);
-}
-
-// Pixels whose centre c has a <= c < b: the first is ceil(a - 0.5), the end ceil(b - 0.5).
-[[gnu::always_inline]] inline void ScanlineScanner::add_run(double a, double b, int lo, int hi) {
-    const int first = ceil_clamped(a - 0.5, lo, hi);
-    const int end = ceil_clamped(b - 0.5, lo, hi);
-    if (first < end) {
-        assert(run_count_ < runs_.size());
-        runs_[run_count_++] = {first, end - 1};
-    }
-}
-
-void ScanlineScanner::make_runs() {
-    run_count_ = 0;
-    const int lo = clip_.x0;
-    const int hi = clip_.x1 + 1;
-    const Crossing* const crossings = active_.data();
-    const std::size_t n = active_.size();
-    assert(n % 2 == 0); // every closed contour crosses a row an even number of times
-    if (rule_ == FillRule::EvenOdd) {
-        for (std::size_t i = 0; i + 1 < n; i += 2) {
-            add_run(crossings[i].x, crossings[i + 1].x, lo, hi);
-        }
-        return;
-    }
-    int winding = 0;
-    double start = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const int before = winding;
-        winding += crossings[i].winding;
-        if (before == 0) {
-            start = crossings[i].x;
-        } else if (winding == 0) {
-            add_run(start, crossings[i].x, lo, hi);
-        }
-    }
 }
 
 void fill_polygon(Canvas& canvas, std::span<const std::span<const Point>> contours, FillRule rule,
                   const Paint& paint) {
     thread_local ScanlineScanner scanner;
-    scan_polygon(scanner, contours, rule, canvas.clip(),
-                 [&](int y, int x0, int x1) { canvas.span(y, x0, x1, paint); });
+    scanner.reset(contours, rule, canvas.clip());
+    scanner.fill(canvas, paint);
 }
 
 void fill_polygon(Canvas& canvas, std::span<const Point> contour, FillRule rule,

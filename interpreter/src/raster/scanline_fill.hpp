@@ -1,8 +1,9 @@
 // Scan-line polygon fill (edge table + active edge list) and the axis-aligned box fill.
 // Algorithm: the seeds' scan-line fill (seed 001, "edge table"/"active edge table"; seed 000,
-// "scan line polygon fill"). Edges are sorted once by their lower end; each row keeps the
-// active edges sorted by their crossing x (insertion sort, nearly sorted from the row before)
-// and fills between crossings by the even-odd or nonzero rule.
+// "scan line polygon fill"). Edges are sorted once by their lower end; each row steps the
+// active edges' crossings by 1/m in fixed point (giving the pixels the division would), keeps
+// them sorted by pixel (insertion sort, nearly sorted from the row before) and fills between
+// them by the even-odd or nonzero rule.
 // Sampling: row y samples at y + 0.5, pixel x is in a run when x + 0.5 is. A centre exactly on
 // an edge is decided as if it were moved right by e and down by e*e (e -> 0): on a left edge
 // it is in, on a right edge out, on a horizontal top edge (larger y) in, on a bottom edge out.
@@ -40,11 +41,17 @@ struct PixelRun {
 class ScanlineScanner {
 public:
     static constexpr double max_coordinate = 1e150;
+    // Edges whose ends lie within this of x = 0 are stepped from row to row in fixed point;
+    // the others take a division every row.
+    static constexpr double max_stepped_coordinate = 536870912.0; // 2^29
 
     void reset(std::span<const std::span<const Point>> contours, FillRule rule, DeviceBox clip);
 
     // Moves to the next row that has runs. False when there is none left.
     bool next_row();
+    // Fills every remaining row's runs through canvas (opaque solid paint straight into its
+    // rows), as next_row() and canvas.span would, without a call per row.
+    void fill(Canvas& canvas, const Paint& paint);
     // The current row and its runs: disjoint, increasing in x, inside the clip box.
     int row() const { return row_; }
     std::span<const PixelRun> runs() const { return {runs_.data(), run_count_}; }
@@ -53,26 +60,41 @@ private:
     struct Edge {
         double y_low;
         double y_high;
-        double x_low; // x at y_low
-        double dx;    // x_high - x_low
-        double dy;    // y_high - y_low, > 0
-        int winding;  // +1 if the contour runs up along this edge, -1 if down
+        double x_low;  // x at y_low
+        double dx;     // x_high - x_low
+        double dy;     // y_high - y_low, > 0
+        int first_row; // the rows whose centre yc has y_low < yc <= y_high, clipped
+        int last_row;
+        int winding;    // +1 if the contour runs up along this edge, -1 if down
+        bool steppable; // |x| <= max_stepped_coordinate at both ends
     };
-    struct Crossing {
-        double x;
+    // An active edge: its pixel on the current row and the fixed-point estimate that steps it
+    // to the next (see scanline_fill.cpp for why the pixel it gives is the division's).
+    struct Active {
+        std::int64_t x_fixed; // about 2^32 (x - 0.5) at the current row centre
+        std::int64_t step;    // about 2^32 dx / dy
+        std::uint32_t margin; // x_fixed is trusted when farther than this from a multiple of 2^32
+        int pixel;            // ceil(x - 0.5) clamped to the clip columns (one past them at most)
+        int last_row;
         std::uint32_t edge;
-        int winding;
     };
 
+    Active first_crossing(std::uint32_t index, int y) const;
+    int crossing_by_division(const Edge& e, int y) const;
     void add_contour(std::span<const Point> contour);
+    bool step_active(int y);
+    bool prepare_row(int y);
+    bool change_active(int y);
     void sort_active(std::size_t old);
-    void make_runs();
-    void add_run(double a, double b, int lo, int hi);
+    template <class EmitRun>
+    void emit_runs(int y, EmitRun& emit) const;
+    template <class EmitRun>
+    void scan(EmitRun& emit);
     int first_row_after(double y) const;
 
     std::vector<Edge> edges_;
-    std::vector<Crossing> active_;
-    std::vector<Crossing> merged_;
+    std::vector<Active> active_;
+    std::vector<Active> merged_;
     std::vector<PixelRun> runs_; // room for the most runs a row can have
     std::size_t run_count_ = 0;
     std::size_t next_edge_ = 0;
@@ -80,6 +102,9 @@ private:
     FillRule rule_ = FillRule::EvenOdd;
     int row_ = 0;
     int next_row_ = 0;
+    int first_end_ = 0;  // the smallest last_row in active_ (INT_MAX when it is empty)
+    int next_start_ = 0; // the first_row of edges_[next_edge_] (INT_MAX past the last)
+    int next_event_ = 0; // the first row on which an edge ends or starts
 };
 
 // Calls emit(y, x0, x1) for every run of the polygon inside clip, row by row upward.
