@@ -170,11 +170,10 @@ ScanlineScanner::Active ScanlineScanner::first_crossing(std::uint32_t index, int
 }
 
 // Steps the active edges to row y (on which none ends); false if their order no longer holds.
-[[gnu::always_inline]] inline bool ScanlineScanner::step_active(int y) {
+[[gnu::always_inline]] inline bool ScanlineScanner::step_active(Active* active, std::size_t count,
+                                                                int y) const {
     const int lo = clip_.x0;
     const int hi = clip_.x1 + 1;
-    Active* const active = active_.data();
-    const std::size_t count = active_.size();
     bool sorted = true;
     int previous = std::numeric_limits<int>::min();
     for (std::size_t i = 0; i < count; ++i) {
@@ -194,19 +193,9 @@ ScanlineScanner::Active ScanlineScanner::first_crossing(std::uint32_t index, int
     return sorted;
 }
 
-// Brings active_ from row y - 1 (or from nothing) to row y, sorted by pixel. False when no
-// edge is active on row y; next_row_ is then the next row that may have one.
-[[gnu::always_inline]] inline bool ScanlineScanner::prepare_row(int y) {
-    if (y >= next_event_) [[unlikely]] {
-        return change_active(y);
-    }
-    if (!step_active(y)) {
-        sort_active(active_.size());
-    }
-    return true;
-}
-
-// prepare_row on a row where edges end or start.
+// Brings active_ from row y - 1 (or from nothing) to row y, on which edges end or start, sorted
+// by pixel. False when no edge is active on row y; next_row_ is then the next row that may
+// have one.
 bool ScanlineScanner::change_active(int y) {
     if (first_end_ < y) {
         const auto ended = [y](const Active& a) {
@@ -219,7 +208,7 @@ bool ScanlineScanner::change_active(int y) {
         }
     }
     const std::size_t old = active_.size();
-    const bool sorted = step_active(y);
+    const bool sorted = step_active(active_.data(), old, y);
     while (next_start_ <= y) {
         const Active a = first_crossing(static_cast<std::uint32_t>(next_edge_), y);
         assert(a.last_row >= y);
@@ -237,27 +226,28 @@ bool ScanlineScanner::change_active(int y) {
         return false;
     }
     if (!sorted || old != active_.size()) {
-        sort_active(old);
+        sort_active();
     }
     return true;
 }
 
-// Calls emit(y, x0, x1) for the runs of row y. A pixel x is in the run between crossings a and
-// b when a <= x + 0.5 < b, that is when pixel(a) <= x < pixel(b).
+// Calls emit(y, x0, x1) for the runs of row y; whether there were any. A pixel x is in the run
+// between crossings a and b when a <= x + 0.5 < b, that is when pixel(a) <= x < pixel(b).
 template <class EmitRun>
-[[gnu::always_inline]] inline void ScanlineScanner::emit_runs(int y, EmitRun& emit) const {
-    const Active* const active = active_.data();
-    const std::size_t n = active_.size();
+[[gnu::always_inline]] inline bool ScanlineScanner::emit_runs(const Active* active, std::size_t n,
+                                                              int y, EmitRun& emit) const {
     assert(n % 2 == 0); // every closed contour crosses a row an even number of times
+    bool some = false;
     if (rule_ == FillRule::EvenOdd) {
         for (std::size_t i = 0; i + 1 < n; i += 2) {
             const int first = active[i].pixel;
             const int end = active[i + 1].pixel;
             if (first < end) {
                 emit(y, first, end - 1);
+                some = true;
             }
         }
-        return;
+        return some;
     }
     int winding = 0;
     int start = 0;
@@ -268,78 +258,94 @@ template <class EmitRun>
             start = active[i].pixel;
         } else if (winding == 0 && start < active[i].pixel) {
             emit(y, start, active[i].pixel - 1);
+            some = true;
         }
     }
+    return some;
 }
 
+// The rows from next_row_ on, or the first of them that has runs (RowsWanted::First). The
+// state is in locals between the rows on which edges end or start (the runs' stores could
+// alias the members).
 template <class EmitRun>
-void ScanlineScanner::scan(EmitRun& emit) {
-    while (next_row_ <= clip_.y1) {
-        const int y = next_row_;
-        if (prepare_row(y)) {
-            emit_runs(y, emit);
-            next_row_ = y + 1;
+bool ScanlineScanner::scan(EmitRun& emit, RowsWanted wanted) {
+    int y = next_row_;
+    const int last = clip_.y1;
+    int next_event = next_event_;
+    Active* active = active_.data();
+    std::size_t count = active_.size();
+    while (y <= last) {
+        if (y >= next_event) [[unlikely]] {
+            const bool any = change_active(y);
+            next_event = next_event_;
+            active = active_.data();
+            count = active_.size();
+            if (!any) {
+                y = next_row_;
+                continue;
+            }
+        } else if (!step_active(active, count, y)) {
+            sort_active();
+        }
+        const bool some = emit_runs(active, count, y, emit);
+        ++y;
+        if (some && wanted == RowsWanted::First) {
+            next_row_ = y;
+            row_ = y - 1;
+            return true;
         }
     }
+    next_row_ = y;
+    return false;
 }
 
 bool ScanlineScanner::next_row() {
+    run_count_ = 0;
     const auto keep = [this](int, int x0, int x1) {
         assert(run_count_ < runs_.size());
         runs_[run_count_++] = {x0, x1};
     };
-    while (next_row_ <= clip_.y1) {
-        const int y = next_row_;
-        if (!prepare_row(y)) {
-            continue;
-        }
-        run_count_ = 0;
-        emit_runs(y, keep);
-        next_row_ = y + 1;
-        if (run_count_ != 0) {
-            row_ = y;
-            return true;
-        }
-    }
-    return false;
+    return scan(keep, RowsWanted::First);
 }
 
 void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
-    assert(canvas.clip() == clip_ || edges_.empty());
+    if (edges_.empty()) {
+        return;
+    }
+    assert(canvas.clip() == clip_);
     if (!paint.patterned && paint.color.opaque()) {
         // The runs are inside the clip box already.
         const std::uint32_t argb = paint.color.argb;
-        const auto store = [&canvas, argb](int y, int x0, int x1) {
-            fill_pixels(canvas.row(y) + x0, x1 - x0 + 1, argb);
+        std::uint32_t* const bottom = canvas.row(0);
+        const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        const auto store = [bottom, stride, argb](int y, int x0, int x1) {
+            fill_pixels(bottom - y * stride + x0, x1 - x0 + 1, argb);
         };
-        scan(store);
+        scan(store, RowsWanted::All);
         return;
     }
     const auto paint_span = [&canvas, &paint](int y, int x0, int x1) {
         canvas.span(y, x0, x1, paint);
     };
-    scan(paint_span);
+    scan(paint_span, RowsWanted::All);
 }
 
-// active_[0, old) keeps last row's order, which edge crossings between the rows disturb only
-// a little: insertion sort, with a budget of moves beyond which std::sort is cheaper. The
-// edges that became active on this row are sorted on their own and merged in. Sorting by the
-// pixel rather than the crossing gives the same runs: the pixel is monotone in the crossing.
-void ScanlineScanner::sort_active(std::size_t old) {
-    const auto by_pixel = [](const Active& a, const Active& b) {
-        return a.pixel < b.pixel;
-    };
-    const auto old_end = active_.begin() + static_cast<std::ptrdiff_t>(old);
+// active_ keeps last row's order, which edge crossings between the rows disturb only a little,
+// and the edges that start on a row are a few at its end: insertion sort, with a budget of
+// moves beyond which std::sort is cheaper. Sorting by the pixel rather than the crossing gives
+// the same runs: the pixel is monotone in the crossing.
+void ScanlineScanner::sort_active() {
     Active* const a = active_.data();
-    const std::size_t budget = 4 * old + 64;
+    const std::size_t n = active_.size();
+    const std::size_t budget = 4 * n + 64;
     std::size_t moves = 0;
-    for (std::size_t i = 1; i < old; ++i) {
+    for (std::size_t i = 1; i < n; ++i) {
         if (!(a[i].pixel < a[i - 1].pixel)) {
             continue;
         }
         if (moves > budget) {
-            std::sort(a, a + old, by_pixel);
-            break;
+            std::sort(a, a + n, [](const Active& p, const Active& q) { return p.pixel < q.pixel; });
+            return;
         }
         const Active c = a[i];
         std::size_t j = i;
@@ -350,16 +356,6 @@ void ScanlineScanner::sort_active(std::size_t old) {
         } while (j > 0 && c.pixel < a[j - 1].pixel);
         a[j] = c;
     }
-    if (old == active_.size()) {
-        return;
-    }
-    std::sort(old_end, active_.end(), by_pixel);
-    if (old == 0) {
-        return;
-    }
-    merged_.resize(active_.size());
-    std::merge(active_.begin(), old_end, old_end, active_.end(), merged_.begin(), by_pixel);
-    active_.swap(merged_);
 }
 
 void fill_polygon(Canvas& canvas, std::span<const std::span<const Point>> contours, FillRule rule,

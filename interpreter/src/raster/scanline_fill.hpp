@@ -82,19 +82,18 @@ private:
     Active first_crossing(std::uint32_t index, int y) const;
     int crossing_by_division(const Edge& e, int y) const;
     void add_contour(std::span<const Point> contour);
-    bool step_active(int y);
-    bool prepare_row(int y);
+    bool step_active(Active* active, std::size_t count, int y) const;
     bool change_active(int y);
-    void sort_active(std::size_t old);
+    void sort_active();
     template <class EmitRun>
-    void emit_runs(int y, EmitRun& emit) const;
+    bool emit_runs(const Active* active, std::size_t n, int y, EmitRun& emit) const;
+    enum class RowsWanted : std::uint8_t { First, All };
     template <class EmitRun>
-    void scan(EmitRun& emit);
+    bool scan(EmitRun& emit, RowsWanted wanted);
     int first_row_after(double y) const;
 
     std::vector<Edge> edges_;
     std::vector<Active> active_;
-    std::vector<Active> merged_;
     std::vector<PixelRun> runs_; // room for the most runs a row can have
     std::size_t run_count_ = 0;
     std::size_t next_edge_ = 0;
