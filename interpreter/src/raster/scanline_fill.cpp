@@ -146,7 +146,7 @@ int ScanlineScanner::crossing_by_division(const Edge& e, int y) const {
 // margin = 2^-21 (10 |dx| + 2 |x_low|) + 2 + k of 2^32 (X - 0.5) (X - 0.5 is exact for
 // |X| < 2^52). When x_fixed is farther than that from every multiple of 2^32, both lie
 // strictly between the same two multiples, and ceil(X - 0.5) = floor(x_fixed / 2^32) + 1.
-// Otherwise the row takes the division (about once in 10^7 crossings). Steppable edges keep
+// Otherwise the row divides (for a 100-row edge about one row in 2 x 10^7). Steppable edges keep
 // |x| <= 2^29, so |x_fixed| < 2^62 and |step| <= 2^62.
 ScanlineScanner::Active ScanlineScanner::first_crossing(std::uint32_t index, int y) const {
     const Edge& e = edges_[index];
