@@ -29,7 +29,7 @@ namespace {
 }
 
 // The smallest integer greater than t, clamped to [lo, hi].
-int first_greater_clamped(double t, int lo, int hi) {
+[[gnu::always_inline]] inline int first_greater_clamped(double t, int lo, int hi) {
     if (!(t >= lo)) {
         return lo; // also NaN
     }
@@ -107,9 +107,9 @@ void ScanlineScanner::add_contour(std::span<const Point> contour) {
             continue;
         }
         // Row y is crossed when y_low < y + 0.5 <= y_high: the first is the smallest integer
-        // above y_low - 0.5, the last the largest at or below y_high - 0.5 (both subtractions
-        // round monotonically, and no integer lies strictly between a value and its rounding).
-        const int first = first_row_after(low.y);
+        // above y_low - 0.5, the last the largest at or below y_high - 0.5 (the subtractions
+        // are exact wherever the result is within 1/4 of an integer below 2^52).
+        const int first = first_greater_clamped(low.y - 0.5, clip_.y0, clip_.y1 + 1);
         const int last =
             std::min(first_greater_clamped(high.y - 0.5, clip_.y0, clip_.y1 + 1) - 1, clip_.y1);
         if (first > last) {
@@ -120,10 +120,6 @@ void ScanlineScanner::add_contour(std::span<const Point> contour) {
         edges_.push_back({low.y, high.y, low.x, high.x - low.x, high.y - low.y, first, last,
                           up ? 1 : -1, steppable});
     }
-}
-
-int ScanlineScanner::first_row_after(double y) const {
-    return first_greater_clamped(y - 0.5, clip_.y0, clip_.y1 + 1);
 }
 
 // The crossing's pixel as it is defined: the row centre's x on the edge by one division

@@ -90,7 +90,6 @@ private:
     enum class RowsWanted : std::uint8_t { First, All };
     template <class EmitRun>
     bool scan(EmitRun& emit, RowsWanted wanted);
-    int first_row_after(double y) const;
 
     std::vector<Edge> edges_;
     std::vector<Active> active_;
