@@ -1,8 +1,10 @@
 // Scan-line polygon fill: the edge table, the active edge list and the runs of each row.
-// Algorithm: seeds 000/001's scan-line fill. Invariants: edges_ is sorted by y_low; an edge is
-// active on the rows whose centre yc has y_low < yc <= y_high (so a vertex is counted once
-// where the contour goes on through it and twice or not at all where it turns back, as the
-// seed's two cases ask); active_ is sorted by crossing x before runs are made.
+// Algorithm: seeds 000/001's scan-line fill, with the seeds' incremental edge step (x += 1/m
+// per row) kept in 64-bit fixed point and checked against the division it replaces.
+// Invariants: edges_ is sorted by first_row; an edge is active on the rows whose centre yc has
+// y_low < yc <= y_high (so a vertex is counted once where the contour goes on through it and
+// twice or not at all where it turns back, as the seed's two cases ask); every active edge's
+// pixel is the one its division gives; active_ is sorted by pixel before runs are made.
 #include "raster/scanline_fill.hpp"
 
 #include <algorithm>
@@ -27,7 +29,7 @@ namespace {
 }
 
 // The smallest integer greater than t, clamped to [lo, hi].
-int first_greater_clamped(double t, int lo, int hi) {
+[[gnu::always_inline]] inline int first_greater_clamped(double t, int lo, int hi) {
     if (!(t >= lo)) {
         return lo; // also NaN
     }
@@ -58,6 +60,9 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
     rule_ = rule;
     row_ = clip.y0;
     next_row_ = clip.y1 + 1;
+    first_end_ = std::numeric_limits<int>::max();
+    next_start_ = std::numeric_limits<int>::max();
+    next_event_ = std::numeric_limits<int>::max();
     if (clip.empty()) {
         return;
     }
@@ -76,8 +81,10 @@ void ScanlineScanner::reset(std::span<const std::span<const Point>> contours, Fi
     // A row has at most one run per two edges: room for them all, so no push_back per run.
     runs_.resize(edges_.size() / 2 + 1);
     std::sort(edges_.begin(), edges_.end(),
-              [](const Edge& a, const Edge& b) { return a.y_low < b.y_low; });
-    next_row_ = first_row_after(edges_.front().y_low);
+              [](const Edge& a, const Edge& b) { return a.first_row < b.first_row; });
+    next_row_ = edges_.front().first_row;
+    next_start_ = next_row_;
+    next_event_ = next_row_;
 }
 
 void ScanlineScanner::add_contour(std::span<const Point> contour) {
@@ -99,145 +106,259 @@ void ScanlineScanner::add_contour(std::span<const Point> contour) {
         if (high.y < lowest || !(low.y < highest)) {
             continue;
         }
-        edges_.push_back({low.y, high.y, low.x, high.x - low.x, high.y - low.y, up ? 1 : -1});
+        // Row y is crossed when y_low < y + 0.5 <= y_high: the first is the smallest integer
+        // above y_low - 0.5, the last the largest at or below y_high - 0.5 (the subtractions
+        // are exact wherever the result is within 1/4 of an integer below 2^52).
+        const int first = first_greater_clamped(low.y - 0.5, clip_.y0, clip_.y1 + 1);
+        const int last =
+            std::min(first_greater_clamped(high.y - 0.5, clip_.y0, clip_.y1 + 1) - 1, clip_.y1);
+        if (first > last) {
+            continue;
+        }
+        constexpr double limit = max_stepped_coordinate;
+        const bool steppable = std::abs(low.x) <= limit && std::abs(high.x) <= limit;
+        edges_.push_back({low.y, high.y, low.x, high.x - low.x, high.y - low.y, first, last,
+                          up ? 1 : -1, steppable});
     }
 }
 
-int ScanlineScanner::first_row_after(double y) const {
-    return first_greater_clamped(y - 0.5, clip_.y0, clip_.y1 + 1);
+// The crossing's pixel as it is defined: the row centre's x on the edge by one division
+// (multiplying first makes it exact whenever it is representable and the product is, so
+// ties are decided exactly), then the first pixel whose centre is at or right of it.
+int ScanlineScanner::crossing_by_division(const Edge& e, int y) const {
+    const double yc = y + 0.5;
+    const double x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
+    return ceil_clamped(x - 0.5, clip_.x0, clip_.x1 + 1);
 }
 
-bool ScanlineScanner::next_row() {
-    while (next_row_ <= clip_.y1) {
-        const int y = next_row_;
-        const double yc = y + 0.5;
-        const std::size_t old_count = active_.size();
-        while (next_edge_ < edges_.size() && edges_[next_edge_].y_low < yc) {
-            if (edges_[next_edge_].y_high >= yc) {
-                active_.push_back(
-                    {0.0, static_cast<std::uint32_t>(next_edge_), edges_[next_edge_].winding});
-            }
-            ++next_edge_;
+// An edge's first row: its pixel by the division, and the fixed-point state that steps it.
+//
+// Why a stepped pixel is the division's. Let X(yc) be the division's double and x*(yc) the
+// exact value of the same formula on the stored doubles (linear in yc, slope dx / dy). Four
+// roundings of relative error u = 2^-53 give |X - x*| <= E = u (4.02 |dx| + |x_low|) (for a
+// stepped row dy >= 1, so an underflow costs at most 2^-1074). x_fixed starts at
+// trunc(2^32 (X0 - 0.5)) and adds step = trunc(2^32 fl(dx / dy)) per row; after k rows it is
+// within 2^32 (E + 1.01 u |dx|) + 1 + k of 2^32 (x* - 0.5), so within
+// margin = 2^-21 (10 |dx| + 2 |x_low|) + 2 + k of 2^32 (X - 0.5) (X - 0.5 is exact for
+// |X| < 2^52). When x_fixed is farther than that from every multiple of 2^32, both lie
+// strictly between the same two multiples, and ceil(X - 0.5) = floor(x_fixed / 2^32) + 1.
+// Otherwise the row divides (for a 100-row edge about one row in 2 x 10^7). Steppable edges keep
+// |x| <= 2^29, so |x_fixed| < 2^62 and |step| <= 2^62.
+ScanlineScanner::Active ScanlineScanner::first_crossing(std::uint32_t index, int y) const {
+    const Edge& e = edges_[index];
+    const double yc = y + 0.5;
+    const double x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
+    // x_fixed = 0 is within the margin: every row divides.
+    Active a{0, 0, 1, ceil_clamped(x - 0.5, clip_.x0, clip_.x1 + 1), e.last_row, index};
+    const int rows_after = e.last_row - y;
+    if (e.steppable && rows_after > 0) {
+        constexpr double one = 4294967296.0; // 2^32
+        const double margin =
+            std::ceil(0x1p-21 * (10.0 * std::abs(e.dx) + 2.0 * std::abs(e.x_low))) + 2.0 +
+            rows_after;
+        if (margin < 0x1p30) {
+            a.x_fixed = static_cast<std::int64_t>((x - 0.5) * one);
+            a.step = static_cast<std::int64_t>((e.dx / e.dy) * one);
+            a.margin = static_cast<std::uint32_t>(margin);
         }
-        // One pass drops the edges that ended and computes the crossings of the others.
-        // Multiplying before dividing makes the crossing exact whenever it is representable
-        // and the product is (small integer or dyadic vertices), so ties are decided exactly.
-        Crossing* const crossings = active_.data();
-        const Edge* const edges = edges_.data();
-        const std::size_t count = active_.size();
-        std::size_t kept = 0;
-        std::size_t kept_old = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::uint32_t index = crossings[i].edge;
-            const Edge& e = edges[index];
-            if (e.y_high < yc) {
+    }
+    return a;
+}
+
+// Steps the active edges to row y (on which none ends); false if their order no longer holds.
+[[gnu::always_inline]] inline bool ScanlineScanner::step_active(Active* active, std::size_t count,
+                                                                int y) const {
+    const int lo = clip_.x0;
+    const int hi = clip_.x1 + 1;
+    bool sorted = true;
+    int previous = std::numeric_limits<int>::min();
+    for (std::size_t i = 0; i < count; ++i) {
+        Active& a = active[i];
+        a.x_fixed += a.step;
+        const auto low = static_cast<std::uint32_t>(a.x_fixed);
+        int pixel;
+        if (static_cast<std::uint32_t>(low + a.margin) <= 2 * a.margin) [[unlikely]] {
+            pixel = crossing_by_division(edges_[a.edge], y);
+        } else {
+            pixel = static_cast<int>(std::clamp<std::int64_t>((a.x_fixed >> 32) + 1, lo, hi));
+        }
+        a.pixel = pixel;
+        sorted &= previous <= pixel;
+        previous = pixel;
+    }
+    return sorted;
+}
+
+// Brings active_ from row y - 1 (or from nothing) to row y, on which edges end or start, sorted
+// by pixel. False when no edge is active on row y; next_row_ is then the next row that may
+// have one.
+bool ScanlineScanner::change_active(int y) {
+    if (first_end_ < y) {
+        const auto ended = [y](const Active& a) {
+            return a.last_row < y;
+        };
+        active_.erase(std::remove_if(active_.begin(), active_.end(), ended), active_.end());
+        first_end_ = std::numeric_limits<int>::max();
+        for (const Active& a : active_) {
+            first_end_ = std::min(first_end_, a.last_row);
+        }
+    }
+    const std::size_t old = active_.size();
+    const bool sorted = step_active(active_.data(), old, y);
+    while (next_start_ <= y) {
+        const Active a = first_crossing(static_cast<std::uint32_t>(next_edge_), y);
+        assert(a.last_row >= y);
+        first_end_ = std::min(first_end_, a.last_row);
+        active_.push_back(a);
+        ++next_edge_;
+        next_start_ = next_edge_ < edges_.size() ? edges_[next_edge_].first_row
+                                                 : std::numeric_limits<int>::max();
+    }
+    next_event_ = first_end_ == std::numeric_limits<int>::max()
+                      ? next_start_
+                      : std::min(first_end_ + 1, next_start_);
+    if (active_.empty()) {
+        next_row_ = std::min(next_start_, clip_.y1 + 1);
+        return false;
+    }
+    if (!sorted || old != active_.size()) {
+        sort_active();
+    }
+    return true;
+}
+
+// Calls emit(y, x0, x1) for the runs of row y; whether there were any. A pixel x is in the run
+// between crossings a and b when a <= x + 0.5 < b, that is when pixel(a) <= x < pixel(b).
+template <class EmitRun>
+[[gnu::always_inline]] inline bool ScanlineScanner::emit_runs(const Active* active, std::size_t n,
+                                                              int y, EmitRun& emit) const {
+    assert(n % 2 == 0); // every closed contour crosses a row an even number of times
+    bool some = false;
+    if (rule_ == FillRule::EvenOdd) {
+        for (std::size_t i = 0; i + 1 < n; i += 2) {
+            const int first = active[i].pixel;
+            const int end = active[i + 1].pixel;
+            if (first < end) {
+                emit(y, first, end - 1);
+                some = true;
+            }
+        }
+        return some;
+    }
+    int winding = 0;
+    int start = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int before = winding;
+        winding += edges_[active[i].edge].winding;
+        if (before == 0) {
+            start = active[i].pixel;
+        } else if (winding == 0 && start < active[i].pixel) {
+            emit(y, start, active[i].pixel - 1);
+            some = true;
+        }
+    }
+    return some;
+}
+
+// The rows from next_row_ on, or the first of them that has runs (RowsWanted::First). The
+// state is in locals between the rows on which edges end or start (the runs' stores could
+// alias the members).
+template <class EmitRun>
+bool ScanlineScanner::scan(EmitRun& emit, RowsWanted wanted) {
+    int y = next_row_;
+    const int last = clip_.y1;
+    int next_event = next_event_;
+    Active* active = active_.data();
+    std::size_t count = active_.size();
+    while (y <= last) {
+        if (y >= next_event) [[unlikely]] {
+            const bool any = change_active(y);
+            next_event = next_event_;
+            active = active_.data();
+            count = active_.size();
+            if (!any) {
+                y = next_row_;
                 continue;
             }
-            crossings[kept] = crossings[i];
-            crossings[kept++].x = e.x_low + ((yc - e.y_low) * e.dx) / e.dy;
-            kept_old = i < old_count ? kept : kept_old;
+        } else if (!step_active(active, count, y)) {
+            sort_active();
         }
-        active_.resize(kept);
-        if (active_.empty()) {
-            if (next_edge_ == edges_.size()) {
-                next_row_ = clip_.y1 + 1;
-                return false;
-            }
-            next_row_ = std::max(y + 1, first_row_after(edges_[next_edge_].y_low));
-            continue;
-        }
-        sort_active(kept_old);
-        make_runs();
-        next_row_ = y + 1;
-        if (run_count_ != 0) {
-            row_ = y;
+        const bool some = emit_runs(active, count, y, emit);
+        ++y;
+        if (some && wanted == RowsWanted::First) {
+            next_row_ = y;
+            row_ = y - 1;
             return true;
         }
     }
+    next_row_ = y;
     return false;
 }
 
-// active_[0, old) keeps last row's order, which edge crossings between the rows disturb only
-// a little: insertion sort, with a budget of moves beyond which std::sort is cheaper. The
-// edges that became active on this row are sorted on their own and merged in.
-void ScanlineScanner::sort_active(std::size_t old) {
-    const auto by_x = [](const Crossing& a, const Crossing& b) {
-        return a.x < b.x;
+bool ScanlineScanner::next_row() {
+    run_count_ = 0;
+    const auto keep = [this](int, int x0, int x1) {
+        assert(run_count_ < runs_.size());
+        runs_[run_count_++] = {x0, x1};
     };
-    const auto old_end = active_.begin() + static_cast<std::ptrdiff_t>(old);
-    Crossing* const a = active_.data();
-    const std::size_t budget = 4 * old + 64;
+    return scan(keep, RowsWanted::First);
+}
+
+void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
+    if (edges_.empty()) {
+        return;
+    }
+    assert(canvas.clip() == clip_);
+    if (!paint.patterned && paint.color.opaque()) {
+        // The runs are inside the clip box already.
+        const std::uint32_t argb = paint.color.argb;
+        std::uint32_t* const bottom = canvas.row(0);
+        const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        const auto store = [bottom, stride, argb](int y, int x0, int x1) {
+            fill_pixels(bottom - y * stride + x0, x1 - x0 + 1, argb);
+        };
+        scan(store, RowsWanted::All);
+        return;
+    }
+    const auto paint_span = [&canvas, &paint](int y, int x0, int x1) {
+        canvas.span(y, x0, x1, paint);
+    };
+    scan(paint_span, RowsWanted::All);
+}
+
+// active_ keeps last row's order, which edge crossings between the rows disturb only a little,
+// and the edges that start on a row are a few at its end: insertion sort, with a budget of
+// moves beyond which std::sort is cheaper. Sorting by the pixel rather than the crossing gives
+// the same runs: the pixel is monotone in the crossing.
+void ScanlineScanner::sort_active() {
+    Active* const a = active_.data();
+    const std::size_t n = active_.size();
+    const std::size_t budget = 4 * n + 64;
     std::size_t moves = 0;
-    for (std::size_t i = 1; i < old; ++i) {
-        if (!(a[i].x < a[i - 1].x)) {
+    for (std::size_t i = 1; i < n; ++i) {
+        if (!(a[i].pixel < a[i - 1].pixel)) {
             continue;
         }
         if (moves > budget) {
-            std::sort(a, a + old, by_x);
-            break;
+            std::sort(a, a + n, [](const Active& p, const Active& q) { return p.pixel < q.pixel; });
+            return;
         }
-        const Crossing c = a[i];
+        const Active c = a[i];
         std::size_t j = i;
         do {
             a[j] = a[j - 1];
             --j;
             ++moves;
-        } while (j > 0 && c.x < a[j - 1].x);
+        } while (j > 0 && c.pixel < a[j - 1].pixel);
         a[j] = c;
-    }
-    if (old == active_.size()) {
-        return;
-    }
-    std::sort(old_end, active_.end(), by_x);
-    if (old == 0) {
-        return;
-    }
-    merged_.resize(active_.size());
-    std::merge(active_.begin(), old_end, old_end, active_.end(), merged_.begin(), by_x);
-    active_.swap(merged_);
-}
-
-// Pixels whose centre c has a <= c < b: the first is ceil(a - 0.5), the end ceil(b - 0.5).
-[[gnu::always_inline]] inline void ScanlineScanner::add_run(double a, double b, int lo, int hi) {
-    const int first = ceil_clamped(a - 0.5, lo, hi);
-    const int end = ceil_clamped(b - 0.5, lo, hi);
-    if (first < end) {
-        assert(run_count_ < runs_.size());
-        runs_[run_count_++] = {first, end - 1};
-    }
-}
-
-void ScanlineScanner::make_runs() {
-    run_count_ = 0;
-    const int lo = clip_.x0;
-    const int hi = clip_.x1 + 1;
-    const Crossing* const crossings = active_.data();
-    const std::size_t n = active_.size();
-    assert(n % 2 == 0); // every closed contour crosses a row an even number of times
-    if (rule_ == FillRule::EvenOdd) {
-        for (std::size_t i = 0; i + 1 < n; i += 2) {
-            add_run(crossings[i].x, crossings[i + 1].x, lo, hi);
-        }
-        return;
-    }
-    int winding = 0;
-    double start = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const int before = winding;
-        winding += crossings[i].winding;
-        if (before == 0) {
-            start = crossings[i].x;
-        } else if (winding == 0) {
-            add_run(start, crossings[i].x, lo, hi);
-        }
     }
 }
 
 void fill_polygon(Canvas& canvas, std::span<const std::span<const Point>> contours, FillRule rule,
                   const Paint& paint) {
     thread_local ScanlineScanner scanner;
-    scan_polygon(scanner, contours, rule, canvas.clip(),
-                 [&](int y, int x0, int x1) { canvas.span(y, x0, x1, paint); });
+    scanner.reset(contours, rule, canvas.clip());
+    scanner.fill(canvas, paint);
 }
 
 void fill_polygon(Canvas& canvas, std::span<const Point> contour, FillRule rule,
