@@ -187,16 +187,18 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
         const int x = line.x();
         const int y = line.y();
         const int end_y = y + line.dy();
-        // A line that goes on into the bands below is drawn whole: they are drawn after this
-        // one, and each of them draws this line again in its order, so what it wrote there
-        // is overwritten as it should be (by the clear, by the line itself or by what follows).
-        if (std::max(y, end_y) <= y1) {
+        // A line that goes on into the band below is drawn whole: that band is drawn after
+        // this one, and draws this line again in its order, so what it wrote there is
+        // overwritten as it should be (by the clear, by the line itself or by what follows).
+        // One that reaches further is clipped like the others: drawn whole it would be drawn
+        // again in every band it crosses, twice its pixels in all.
+        if (std::max(y, end_y) <= y1 && std::min(y, end_y) >= y0 - how_.band_rows) {
             raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), line.dy(),
                                        algorithm, argb);
             continue;
         }
-        // Into the bands above, which are drawn: the steps of the line's walk inside this
-        // band's rows (its columns are inside the clip box).
+        // Into the bands above, which are drawn, or across more than the band below: the
+        // steps of the line's walk inside this band's rows (its columns are inside the clip box).
         const raster::LineWalk walk = raster::line_walk(x, y, x + line.dx(), end_y, algorithm);
         const raster::StepRange range =
             raster::steps_inside(walk, raster::WideBox{clip_.x0, y0, clip_.x1, y1});
