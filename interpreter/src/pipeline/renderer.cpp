@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <limits>
@@ -65,35 +64,17 @@ public:
             job_ = &job;
             tasks_ = tasks;
             next_.store(0);
-            busy_.store(static_cast<unsigned>(workers_.size()));
-            generation_.store(generation_.load() + 1);
+            busy_ = static_cast<unsigned>(workers_.size());
+            ++generation_;
         }
         wake_.notify_all();
         take_tasks(job, tasks);
-        spin_while([this] { return busy_.load(std::memory_order_acquire) != 0; });
         std::unique_lock lock(mutex_);
-        done_.wait(lock, [this] { return busy_.load() == 0; });
+        done_.wait(lock, [this] { return busy_ == 0; });
         job_ = nullptr;
     }
 
 private:
-    // A thread that has just finished its part spins a little before it sleeps: frames of an
-    // animation come back to back, and waking a thread that went to sleep (a futex, and on a
-    // virtual machine a halted virtual CPU) costs tens of microseconds at each end of a frame.
-    static constexpr std::chrono::microseconds spin_time{200};
-    template <class Waiting>
-    static void spin_while(Waiting&& waiting) {
-        const auto until = std::chrono::steady_clock::now() + spin_time;
-        for (unsigned i = 0; waiting(); ++i) {
-#if defined(__x86_64__) || defined(__i386__)
-            __builtin_ia32_pause();
-#endif
-            if (i % 64 == 63 && std::chrono::steady_clock::now() >= until) {
-                return;
-            }
-        }
-    }
-
     void take_tasks(const std::function<void(unsigned)>& job, unsigned tasks) {
         for (unsigned i = next_.fetch_add(1); i < tasks; i = next_.fetch_add(1)) {
             job(i);
@@ -104,21 +85,20 @@ private:
         for (;;) {
             const std::function<void(unsigned)>* job = nullptr;
             unsigned tasks = 0;
-            spin_while([&] { return generation_.load(std::memory_order_acquire) == seen; });
             {
                 std::unique_lock lock(mutex_);
-                wake_.wait(lock, [&] { return stop_ || generation_.load() != seen; });
+                wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
                 if (stop_) {
                     return;
                 }
-                seen = generation_.load();
+                seen = generation_;
                 job = job_;
                 tasks = tasks_;
             }
             take_tasks(*job, tasks);
             {
                 const std::lock_guard lock(mutex_);
-                busy_.fetch_sub(1);
+                --busy_;
             }
             done_.notify_one();
         }
@@ -131,9 +111,8 @@ private:
     const std::function<void(unsigned)>* job_ = nullptr;
     unsigned tasks_ = 0;
     std::atomic<unsigned> next_{0};
-    // Written under the mutex; read without it too, by threads spinning before they wait.
-    std::atomic<unsigned> busy_{0};
-    std::atomic<std::uint64_t> generation_{0};
+    unsigned busy_ = 0;
+    std::uint64_t generation_ = 0;
     bool stop_ = false;
 };
 
