@@ -452,3 +452,173 @@ TEST_CASE("Opaque bars draw the pixels of the polygon fill of their corners") {
         REQUIRE(fast == reference);
     }
 }
+
+namespace {
+
+// The pixels of the walk from a's pixel to b's pixel that lie in the clip box, found from the
+// walk's closed form (LineWalk::x and y, 128-bit exact) for the steps whose major coordinate is
+// in the box: no step range, no incremental walk. Plotted in `color` over the frame.
+void plot_clipped_walk(Framebuffer& frame, const DeviceBox& clip, Point a, Point b,
+                       LineAlgorithm algorithm, Color color) {
+    const auto floor64 = [](double v) {
+        return static_cast<std::int64_t>(std::floor(v));
+    };
+    const df::raster::LineWalk w =
+        df::raster::line_walk(floor64(a.x), floor64(a.y), floor64(b.x), floor64(b.y), algorithm);
+    if (clip.empty()) {
+        return;
+    }
+    const bool x_major = w.major_axis == df::raster::Axis::X;
+    const std::int64_t lo = x_major ? clip.x0 : clip.y0;
+    const std::int64_t hi = x_major ? clip.x1 : clip.y1;
+    // Steps whose major coordinate major_start + major_sign·k lies in lo … hi.
+    std::int64_t first = w.major_sign > 0 ? lo - w.major_start : w.major_start - hi;
+    std::int64_t last = w.major_sign > 0 ? hi - w.major_start : w.major_start - lo;
+    first = std::max<std::int64_t>(first, 0);
+    last = std::min(last, w.steps);
+    Canvas canvas(frame.view(), clip);
+    for (std::int64_t k = first; k <= last; ++k) {
+        const std::int64_t x = w.x(k);
+        const std::int64_t y = w.y(k);
+        if (clip.contains(static_cast<int>(x), static_cast<int>(y))) {
+            canvas.plot_unchecked(static_cast<int>(x), static_cast<int>(y), color);
+        }
+    }
+}
+
+// A small clip box somewhere in the canvas (at least one pixel).
+DeviceBox small_clip(SplitMix64& random) {
+    const int x0 = random.range(0, canvas_width - 1);
+    const int y0 = random.range(0, canvas_height - 1);
+    return {x0, y0, std::min(canvas_width - 1, x0 + random.range(0, 20)),
+            std::min(canvas_height - 1, y0 + random.range(0, 20))};
+}
+
+// An end point near the clip box, now and then on a pixel corner or far out (up to 2^19 pixels
+// away, so that the walk starts deep into a long line).
+Point point_near(SplitMix64& random, const DeviceBox& clip) {
+    const double cx = (clip.x0 + clip.x1 + 1) / 2.0;
+    const double cy = (clip.y0 + clip.y1 + 1) / 2.0;
+    switch (random.range(0, 9)) {
+    case 0:
+        return {cx + random.uniform(-6e5, 6e5), cy + random.uniform(-6e5, 6e5)};
+    case 1:
+        return {cx + random.uniform(-3000, 3000), cy + random.uniform(-3000, 3000)};
+    case 2:
+    case 3:
+        return {std::floor(cx + random.uniform(-30, 30)), std::floor(cy + random.uniform(-30, 30))};
+    default:
+        return {cx + random.uniform(-30, 30), cy + random.uniform(-30, 30)};
+    }
+}
+
+} // namespace
+
+TEST_CASE("Opaque lines across a small clip box draw the unclipped walk's pixels inside it") {
+    const std::uint64_t seed = 2026;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        const DeviceBox clip = small_clip(random);
+        Point a = point_near(random, clip);
+        Point b = point_near(random, clip);
+        if (random.range(0, 7) == 0) {
+            // A diagonal or a tie: |dx| = |dy|, or |dx| = 2·|dy| with the minor step at half-way.
+            const double d = std::floor(random.uniform(-40, 40));
+            b = {std::floor(a.x) + d, std::floor(a.y) + (random.range(0, 1) ? d : -d / 2)};
+            a = {std::floor(a.x), std::floor(a.y)};
+        }
+        const Color color{0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF)};
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+
+        Framebuffer expected = start;
+        plot_clipped_walk(expected, clip, a, b, algorithm, color);
+
+        Framebuffer line = start;
+        Canvas line_canvas(line.view(), clip);
+        int phase = 0;
+        df::raster::stroke_line(line_canvas, a, b, Stroke{color, 0xFFFF, 1, algorithm}, phase);
+
+        Framebuffer lines = start;
+        Canvas lines_canvas(lines.view(), clip);
+        df::raster::OpaqueLines(lines_canvas).line(a, b, color.argb, algorithm, phase);
+
+        // As the one segment of a shape, and as a crossing segment among inside ones.
+        Framebuffer shape = start;
+        Canvas shape_canvas(shape.view(), clip);
+        const Point ends[2] = {a, b};
+        df::raster::stroke_shape(shape_canvas, ends, PolylineClosure::Open,
+                                 Stroke{color, 0xFFFF, 1, algorithm});
+
+        CAPTURE(seed, i, a.x, a.y, b.x, b.y, algorithm == LineAlgorithm::Dda, clip.x0, clip.y0,
+                clip.x1, clip.y1);
+        REQUIRE(line == expected);
+        REQUIRE(lines == expected);
+        REQUIRE(shape == expected);
+    }
+}
+
+TEST_CASE("stroke_shape of polylines inside the clip box, or nearly, draws the reference pixels") {
+    const std::uint64_t seed = 61;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 5000; ++i) {
+        // A jagged star as W6 draws them, its box inside the clip box or just over its edge.
+        const DeviceBox clip = random.range(0, 3) == 0
+                                   ? DeviceBox{0, 0, canvas_width - 1, canvas_height - 1}
+                                   : DeviceBox{random.range(0, 10), random.range(0, 10),
+                                               random.range(canvas_width - 11, canvas_width - 1),
+                                               random.range(canvas_height - 11, canvas_height - 1)};
+        const double cx = random.uniform(clip.x0, clip.x1 + 1.0);
+        const double cy = random.uniform(clip.y0, clip.y1 + 1.0);
+        const auto count = static_cast<std::size_t>(random.range(1, 60));
+        std::vector<Point> points(count);
+        const double turn = random.uniform(0, 6.3);
+        for (std::size_t k = 0; k < count; ++k) {
+            const double radius = random.uniform(0, 24);
+            const double angle =
+                turn + 6.283185307179586 * static_cast<double>(k) / static_cast<double>(count);
+            points[k] = {cx + radius * std::cos(angle), cy + radius * std::sin(angle)};
+            if (random.range(0, 9) == 0) {
+                points[k] = {std::floor(points[k].x), std::floor(points[k].y)};
+            }
+        }
+        // Now and then a point exactly on the far edges of the box, or one NaN.
+        switch (random.range(0, 9)) {
+        case 0:
+            points[random.next() % count].x = clip.x1 + 1.0;
+            break;
+        case 1:
+            points[random.next() % count].y = clip.y1 + 1.0;
+            break;
+        case 2:
+            points[random.next() % count].x = std::nextafter(clip.x0, -1.0);
+            break;
+        case 3:
+            points[random.next() % count].y = std::numeric_limits<double>::quiet_NaN();
+            break;
+        default:
+            break;
+        }
+        if (count > 2 && random.range(0, 1) == 0) {
+            points.back() = points.front();
+        }
+        const auto closure = random.range(0, 1) ? PolylineClosure::Closed : PolylineClosure::Open;
+        const Stroke stroke{
+            Color{0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF)}, 0xFFFF, 1,
+            random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda};
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::stroke_shape(fast_canvas, points, closure, stroke);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        int phase = 0;
+        df::raster::stroke_polyline_reference(reference_canvas, points, closure, stroke, phase);
+
+        CAPTURE(seed, i, count, closure == PolylineClosure::Closed, clip.x0, clip.y0, clip.x1,
+                clip.y1);
+        REQUIRE(fast == reference);
+    }
+}

@@ -10,6 +10,10 @@
 #include <cstddef>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace df::raster {
 
 namespace {
@@ -17,6 +21,9 @@ namespace {
 __extension__ using Wide = __int128;
 
 constexpr std::int64_t small_value = std::int64_t{1} << 30;
+
+// The fixed-point walk is exact below 2^20 steps (frames are at most 16384 pixels wide).
+constexpr std::int64_t opaque_walk_limit = std::int64_t{1} << 20;
 
 // The first step k with offset(k) >= o, for 1 <= o <= rise: 2·k·rise + bias >= 2·steps·o.
 std::int64_t first_step_reaching(const LineWalk& w, std::int64_t o) {
@@ -193,29 +200,70 @@ void walk_pixels(const Canvas& canvas, const LineWalk& w, StepRange range, Pixel
     }
 }
 
-// The whole of an opaque solid walk that lies inside the clip box: the loop of walk_pixels
-// with nothing else in the way, for short lines where set-up time counts.
-void opaque_walk(const Canvas& canvas, const LineWalk& w, std::uint32_t value) {
+// Steps range.first … range.last of w (every pixel inside the clip box; steps < 2^20) in one
+// opaque colour: the fixed-point walk of opaque_walk_memory, started at range.first directly.
+// After k steps its accumulator is (k·F + A) mod 2^64 and the minor offset, the carries so far,
+// is the part above: floor((k·F + A) / 2^64), exact for every k (see opaque_walk_memory), so one
+// 64 x 64 -> 128-bit product gives the state at any step. A clipped line costs its visible
+// pixels, with no division for the start and no decision variable.
+void opaque_walk_steps(const Canvas& canvas, const LineWalk& w, StepRange range,
+                       std::uint32_t value) {
+    assert(!range.empty() && w.steps < (std::int64_t{1} << 20));
     const bool x_major = w.major_axis == Axis::X;
     const std::ptrdiff_t stride = row_stride(canvas);
-    const std::int64_t x = x_major ? w.major_start : w.minor_start;
-    const std::int64_t y = x_major ? w.minor_start : w.major_start;
-    std::uint32_t* const top = canvas.row(canvas.height() - 1);
-    std::ptrdiff_t index = (canvas.height() - 1 - y) * stride + x;
-    const std::ptrdiff_t x_delta = x_major ? w.major_sign : w.minor_sign;
-    const std::ptrdiff_t y_delta = -(x_major ? w.minor_sign : w.major_sign) * stride;
-    const std::ptrdiff_t major_delta = x_major ? x_delta : y_delta;
-    const std::ptrdiff_t minor_delta = x_major ? y_delta : x_delta;
-    const std::int64_t two_rise = 2 * w.rise;
-    const std::int64_t two_steps = 2 * w.steps;
-    std::int64_t decision = w.bias - two_steps;
-    for (std::int64_t count = w.steps + 1; count > 0; --count) {
-        top[index] = value;
-        decision += two_rise;
-        const std::int64_t step = ~(decision >> 63);
-        index += major_delta + (minor_delta & step);
-        decision -= two_steps & step;
+    std::uint32_t* const bottom = canvas.row(0);
+    if (w.rise == 0 && x_major) {
+        const std::int64_t x0 = w.major_start + w.major_sign * range.first;
+        const std::int64_t x1 = w.major_start + w.major_sign * range.last;
+        fill_pixels(bottom - w.minor_start * stride + std::min(x0, x1),
+                    static_cast<int>(range.last - range.first) + 1, value);
+        return;
     }
+    const auto steps = static_cast<std::uint64_t>(w.steps);
+    const StepReciprocal reciprocal =
+        steps < step_reciprocal_table_size ? step_reciprocals[steps] : step_reciprocal(steps);
+    const std::uint64_t diagonal = std::uint64_t{0} - (w.rise == w.steps);
+    const std::uint64_t step = (static_cast<std::uint64_t>(w.rise) * reciprocal.unit) | diagonal;
+    const std::uint64_t toward = std::uint64_t{0} - (w.bias != w.steps); // the tie towards a
+    const std::uint64_t start =
+        ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
+    __extension__ using Unsigned128 = unsigned __int128;
+    const auto state = [&](std::int64_t k) {
+        return Unsigned128{static_cast<std::uint64_t>(k)} * step + start;
+    };
+    // Memory deltas of a major and a minor step (device y up, memory rows down).
+    const std::ptrdiff_t x_sign = x_major ? w.major_sign : w.minor_sign;
+    const std::ptrdiff_t y_sign = x_major ? w.minor_sign : w.major_sign;
+    const std::ptrdiff_t major_delta = x_major ? x_sign : -y_sign * stride;
+    const std::ptrdiff_t minor_delta = x_major ? -y_sign * stride : x_sign;
+    const auto address = [&](std::int64_t k, Unsigned128 at) {
+        const auto offset = static_cast<std::int64_t>(at >> 64);
+        const std::int64_t major = w.major_start + w.major_sign * k;
+        const std::int64_t minor = w.minor_start + w.minor_sign * offset;
+        const std::int64_t x = x_major ? major : minor;
+        const std::int64_t y = x_major ? minor : major;
+        assert(canvas.clip().contains(static_cast<int>(x), static_cast<int>(y)));
+        return bottom - y * stride + x;
+    };
+    const Unsigned128 first = state(range.first);
+    std::uint32_t* p = address(range.first, first);
+    std::uint32_t* const end = address(range.last, state(range.last));
+    auto acc = static_cast<std::uint64_t>(first);
+    const auto advance = [&] {
+        const std::uint64_t next = acc + step;
+        const std::ptrdiff_t carry = next < acc;
+        acc = next;
+        p += major_delta + (minor_delta & -carry);
+    };
+    // As opaque_walk_memory: pairs, then the last pixel, which an even count has just written.
+    for (auto pairs = static_cast<std::uint64_t>(range.last - range.first + 1) / 2; pairs > 0;
+         --pairs) {
+        *p = value;
+        advance();
+        *p = value;
+        advance();
+    }
+    *end = value;
 }
 
 // A horizontal span of a thin line, where a plain loop the compiler can vectorise beats the walk.
@@ -257,6 +305,18 @@ void draw_thin(Canvas& canvas, const LineWalk& w, StepRange range, Color color,
             }
             bits = rotate_left(bits, 1);
         });
+    }
+}
+
+// The visible steps `range` (possibly empty) of an opaque solid 1-pixel walk.
+void draw_opaque_steps(Canvas& canvas, const LineWalk& w, StepRange range, Color color) {
+    if (range.empty()) {
+        return;
+    }
+    if (w.steps < opaque_walk_limit) {
+        opaque_walk_steps(canvas, w, range, color.argb);
+    } else {
+        draw_thin(canvas, w, range, color, 0xFFFF);
     }
 }
 
@@ -579,8 +639,8 @@ std::int64_t solid_thin_line(Canvas& canvas, Point a, Point b, Color color,
         if (!inside(clip, x0, y0) || !inside(clip, x1, y1)) {
             range = steps_inside(w, box);
         }
-        if (range.first == 0 && range.last == w.steps && color.opaque() && w.rise != 0) {
-            opaque_walk(canvas, w, color.argb);
+        if (color.opaque()) {
+            draw_opaque_steps(canvas, w, range, color);
         } else if (!range.empty()) {
             draw_thin(canvas, w, range, color, 0xFFFF);
         }
@@ -726,6 +786,54 @@ void stroke_thin_opaque(Canvas& canvas, std::span<const Point> points, PolylineC
     }
 }
 
+// Whether every point names a pixel inside the clip box [x0, x_end) x [y0, y_end) (false for
+// NaN): one pass of comparisons with no early exit, a point's x and y compared at once.
+bool all_inside(std::span<const Point> points, double x0, double y0, double x_end, double y_end) {
+#if defined(__SSE2__)
+    // g++ does not vectorise the plain loop below: it is 17 instructions a point, this one 7.
+    const __m128d low = _mm_set_pd(y0, x0);
+    const __m128d high = _mm_set_pd(y_end, x_end);
+    __m128d inside = _mm_cmpeq_pd(low, low);
+    for (const Point& p : points) {
+        const __m128d v = _mm_set_pd(p.y, p.x);
+        inside = _mm_and_pd(inside, _mm_and_pd(_mm_cmple_pd(low, v), _mm_cmplt_pd(v, high)));
+    }
+    return _mm_movemask_pd(inside) == 3;
+#else
+    bool inside = true;
+    for (const Point& p : points) {
+        inside &= (p.x >= x0) & (p.x < x_end) & (p.y >= y0) & (p.y < y_end);
+    }
+    return inside;
+#endif
+}
+
+// An opaque solid 1-pixel polyline whose points all name pixels inside the clip box (of
+// non-negative pixels, so floor is truncation): each point converted once, each segment
+// walked straight on the memory from the end of the one before.
+void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const Point> points,
+                   PolylineClosure closure, LineAlgorithm algorithm, std::uint32_t value) {
+    auto ax = static_cast<std::int64_t>(points[0].x);
+    auto ay = static_cast<std::int64_t>(points[0].y);
+    const std::int64_t first_x = ax;
+    const std::int64_t first_y = ay;
+    std::uint32_t* p = bottom - ay * stride + ax;
+    const auto segment_to = [&](std::int64_t bx, std::int64_t by) {
+        const std::int64_t dx = bx - ax;
+        const std::int64_t dy = by - ay;
+        opaque_walk_memory(p, stride, dx, dy, algorithm, value);
+        p += dx - dy * stride;
+        ax = bx;
+        ay = by;
+    };
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        segment_to(static_cast<std::int64_t>(points[i].x), static_cast<std::int64_t>(points[i].y));
+    }
+    if (closure == PolylineClosure::Closed) {
+        segment_to(first_x, first_y);
+    }
+}
+
 // stroke_shape's opaque solid 1-pixel polyline: each segment drawn whole (a shared vertex
 // drawn twice in one opaque colour changes nothing, so the pixels are stroke_segments'), with
 // no pattern index. A vertex's code: 0 inside the clip box, else the sides it lies beyond (1
@@ -755,11 +863,17 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
     const std::uint32_t value = stroke.color.argb;
     const std::ptrdiff_t stride = row_stride(canvas);
     std::uint32_t* const bottom = canvas.row(0);
+    Point a = points[0];
+    unsigned code_a = code_of(a);
+    // Most polylines of a full frame lie inside it; few of those that meet a band or a damaged
+    // rectangle lie inside that, and the first point tells most of them apart.
+    if (code_a == 0 && all_inside(points.subspan(1), x0, y0, x_end, y_end)) {
+        stroke_inside(bottom, stride, points, closure, stroke.algorithm, value);
+        return;
+    }
     const WideBox box{clip.x0, clip.y0, clip.x1, clip.y1};
     const std::size_t count = points.size();
     const std::size_t segments = closure == PolylineClosure::Closed ? count : count - 1;
-    Point a = points[0];
-    unsigned code_a = code_of(a);
     for (std::size_t i = 0; i < segments; ++i) {
         const Point b = points[i + 1 < count ? i + 1 : 0];
         const unsigned code_b = code_of(b);
@@ -770,6 +884,14 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
             opaque_walk_memory(bottom - ay * stride + ax, stride,
                                static_cast<std::int64_t>(b.x) - ax,
                                static_cast<std::int64_t>(b.y) - ay, stroke.algorithm, value);
+        } else if ((code_a | code_b) < 16) {
+            // Exact end points, one or both outside: the visible steps, walked as above.
+            if ((code_a & code_b) == 0) {
+                const LineWalk w =
+                    line_walk(floor_to_int64(a.x), floor_to_int64(a.y), floor_to_int64(b.x),
+                              floor_to_int64(b.y), stroke.algorithm);
+                draw_opaque_steps(canvas, w, steps_inside(w, box), stroke.color);
+            }
         } else if ((code_a & code_b & 15u) == 0) {
             const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
             if (plan.kind == SegmentKind::Walk) {

@@ -305,22 +305,27 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     const std::int64_t y_negative = dy >> 63;
     const std::int64_t adx = (dx ^ x_negative) - x_negative;
     const std::int64_t ady = (dy ^ y_negative) - y_negative;
-    const std::ptrdiff_t x_delta = x_negative | 1;
-    const std::ptrdiff_t y_delta = (stride ^ ~y_negative) - ~y_negative; // dy < 0: one row down
+    // All ones when |dx| >= |dy|. The pairs that depend on it are swapped by masks: g++ makes
+    // a branch of std::max and std::min, or of selects of two values on one condition, and
+    // that branch is unpredictable.
     const std::int64_t x_major = (ady - adx - 1) >> 63;
-    const auto pick = [x_major](std::int64_t if_x, std::int64_t if_y) {
-        return if_y ^ ((if_x ^ if_y) & x_major);
-    };
-    const std::int64_t steps = pick(adx, ady);
-    const std::int64_t rise = adx ^ ady ^ steps;
-    const std::ptrdiff_t major_delta = pick(x_delta, y_delta);
-    const std::ptrdiff_t minor_delta = x_delta ^ y_delta ^ major_delta;
+    const std::int64_t length_swap = (adx ^ ady) & x_major;
+    const std::int64_t steps = ady ^ length_swap;
+    const std::int64_t rise = adx ^ length_swap;
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const std::ptrdiff_t major_delta = y_delta ^ swap;
+    const std::ptrdiff_t minor_delta = x_delta ^ swap;
     assert(steps < (std::int64_t{1} << 20));
     // Bresenham breaks a tie away from the start when it has the smaller major coordinate
     // (bias = steps), DDA when it has the smaller minor coordinate; else bias = steps - 1.
-    const std::int64_t major = pick(dx, dy);
-    const std::int64_t minor = dx ^ dy ^ major;
-    const bool away = (algorithm == LineAlgorithm::Bresenham ? major : minor) > 0;
+    // `toward` is all ones when the tie goes towards the start: the sign mask of the major
+    // (Bresenham) or minor (DDA) delta. The major delta is never 0 here (dy != 0); a minor
+    // delta of 0 (dx = 0, y-major) has rise 0, where the tie rule changes nothing.
+    const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
+    const auto toward = static_cast<std::uint64_t>(
+        (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
     const StepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
                                           ? step_reciprocals[unsigned_steps]
@@ -328,7 +333,6 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     const std::uint64_t diagonal = std::uint64_t{0} - (rise == steps);
     const std::uint64_t step = (static_cast<std::uint64_t>(rise) * reciprocal.unit) | diagonal;
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
-    const std::uint64_t toward = std::uint64_t{away} - 1; // all ones unless away
     std::uint64_t acc =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
     const auto advance = [&] {
@@ -339,7 +343,7 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     };
     // Pixels in pairs, then the end pixel (offset(steps) = rise), which an even count has just
     // written: no branch on the parity.
-    std::uint32_t* const end = p + steps * major_delta + rise * minor_delta;
+    std::uint32_t* const end = p + dx - dy * stride;
     for (auto pairs = static_cast<std::uint64_t>(steps + 1) / 2; pairs > 0; --pairs) {
         *p = value;
         advance();
