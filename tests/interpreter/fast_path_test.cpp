@@ -245,12 +245,18 @@ TEST_CASE("The fixed-point walk of opaque lines is the Bresenham and DDA walk, s
     }
 }
 
-TEST_CASE("The table of step reciprocals holds the divisions it replaces") {
+TEST_CASE("The tables of step reciprocals hold the divisions they replace") {
     for (std::uint64_t steps = 1; steps < df::raster::step_reciprocal_table_size; ++steps) {
         CAPTURE(steps);
         REQUIRE(df::raster::step_reciprocals[steps].unit == ~std::uint64_t{0} / steps + 1);
         REQUIRE(df::raster::step_reciprocals[steps].half_over_steps ==
                 (std::uint64_t{1} << 63) / steps);
+        // The 32-bit ones of short walks: ceil(2^32 / steps) and floor(2^31 / steps).
+        const std::uint64_t unit = df::raster::short_step_reciprocals[steps].unit;
+        REQUIRE(unit * steps >= (std::uint64_t{1} << 32));
+        REQUIRE((unit - 1) * steps < (std::uint64_t{1} << 32));
+        REQUIRE(df::raster::short_step_reciprocals[steps].half_over_steps ==
+                (std::uint64_t{1} << 31) / steps);
     }
 }
 

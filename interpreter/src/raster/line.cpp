@@ -811,26 +811,32 @@ bool all_inside(std::span<const Point> points, double x0, double y0, double x_en
 // An opaque solid 1-pixel polyline whose points all name pixels inside the clip box (of
 // non-negative pixels, so floor is truncation): each point converted once, each segment
 // walked straight on the memory from the end of the one before.
+// The segment from pixel (x, y), at p, to pixel (to_x, to_y); leaves p, x and y at its end.
+[[gnu::always_inline]] inline void walk_to(std::uint32_t*& p, std::int64_t& x, std::int64_t& y,
+                                           std::int64_t to_x, std::int64_t to_y,
+                                           std::ptrdiff_t stride, LineAlgorithm algorithm,
+                                           std::uint32_t value) {
+    const std::int64_t dx = to_x - x;
+    const std::int64_t dy = to_y - y;
+    opaque_walk_memory(p, stride, dx, dy, algorithm, value);
+    p += dx - dy * stride;
+    x = to_x;
+    y = to_y;
+}
+
 void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const Point> points,
                    PolylineClosure closure, LineAlgorithm algorithm, std::uint32_t value) {
-    auto ax = static_cast<std::int64_t>(points[0].x);
-    auto ay = static_cast<std::int64_t>(points[0].y);
-    const std::int64_t first_x = ax;
-    const std::int64_t first_y = ay;
-    std::uint32_t* p = bottom - ay * stride + ax;
-    const auto segment_to = [&](std::int64_t bx, std::int64_t by) {
-        const std::int64_t dx = bx - ax;
-        const std::int64_t dy = by - ay;
-        opaque_walk_memory(p, stride, dx, dy, algorithm, value);
-        p += dx - dy * stride;
-        ax = bx;
-        ay = by;
-    };
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        segment_to(static_cast<std::int64_t>(points[i].x), static_cast<std::int64_t>(points[i].y));
+    auto x = static_cast<std::int64_t>(points[0].x);
+    auto y = static_cast<std::int64_t>(points[0].y);
+    const std::int64_t first_x = x;
+    const std::int64_t first_y = y;
+    std::uint32_t* p = bottom - y * stride + x;
+    for (const Point& b : points.subspan(1)) {
+        walk_to(p, x, y, static_cast<std::int64_t>(b.x), static_cast<std::int64_t>(b.y), stride,
+                algorithm, value);
     }
     if (closure == PolylineClosure::Closed) {
-        segment_to(first_x, first_y);
+        walk_to(p, x, y, first_x, first_y, stride, algorithm, value);
     }
 }
 

@@ -276,6 +276,25 @@ inline constexpr auto step_reciprocals = [] {
     return table;
 }();
 
+// The 32-bit step of a walk of 1 … 255 steps: unit = ceil(2^32 / steps) and floor(2^31 /
+// steps). With F = rise·unit and A = 2^31 (or 2^31 - floor(2^31/steps)) the value
+// floor((k·F + A) / 2^32) is the minor offset of step k: every term is rounded up by less than
+// k·rise / 2^32 < steps^2 / 2^32 < 2^-16, below 1 / (2·steps) > 2^-9, the distance of any
+// true value from the next integer (the argument of opaque_walk_memory, with room to spare).
+struct ShortStepReciprocal {
+    std::uint64_t unit = 0;
+    std::uint64_t half_over_steps = 0;
+};
+
+inline constexpr auto short_step_reciprocals = [] {
+    std::array<ShortStepReciprocal, step_reciprocal_table_size> table{};
+    for (std::uint64_t steps = 1; steps < table.size(); ++steps) {
+        table[steps] = {((std::uint64_t{1} << 32) + steps - 1) / steps,
+                        (std::uint64_t{1} << 31) / steps};
+    }
+    return table;
+}();
+
 // The walk of stroke_line from the pixel at p (memory; rows `stride` pixels apart, downwards)
 // over (dx, dy) device pixels (y up) in one opaque colour, every step, with line_walk's tie
 // rule. Every pixel of the walk must lie in the buffer, and max(|dx|, |dy|) < 2^20.
@@ -287,7 +306,9 @@ inline constexpr auto step_reciprocals = [] {
 // (a multiple of 1 / (2·steps)) from the next integer, so every floor is exact. The carry
 // keeps the loop-carried chain at one addition a pixel, where the decision variable's
 // compare-and-correct needs four. A diagonal (rise = steps) takes F = A = 2^64 - 1: acc falls
-// by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries.
+// by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries. A line of
+// fewer than 256 steps keeps a 32-bit fraction instead, below the offset in one register
+// (short_step_reciprocals): 6.5 instructions a pixel instead of 8.
 //
 // The orientation of a random line is unpredictable, so the set-up selects by masks (sign
 // masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
@@ -327,9 +348,30 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     const auto toward = static_cast<std::uint64_t>(
         (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
-    const StepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
-                                          ? step_reciprocals[unsigned_steps]
-                                          : step_reciprocal(unsigned_steps);
+    std::uint32_t* const end = p + dx - dy * stride;
+    if (unsigned_steps < step_reciprocal_table_size) {
+        // A short line: the fraction in 32 bits (exact, see short_step_reciprocals) below the
+        // minor offset itself, which the carries build up in the upper half. Its pixel is
+        // q[offset · minor_delta] with q the major position: no carry to test, and a diagonal
+        // (a step of 2^32 + e) needs no case of its own.
+        const ShortStepReciprocal reciprocal = short_step_reciprocals[unsigned_steps];
+        const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
+        std::uint64_t state = (std::uint64_t{1} << 31) - (reciprocal.half_over_steps & toward);
+        std::uint32_t* q = p;
+        const auto pixel = [&] {
+            q[static_cast<std::ptrdiff_t>(state >> 32) * minor_delta] = value;
+            state += step;
+            q += major_delta;
+        };
+        // In pairs, then the end pixel, as below.
+        for (auto pairs = (unsigned_steps + 1) / 2; pairs > 0; --pairs) {
+            pixel();
+            pixel();
+        }
+        *end = value;
+        return steps;
+    }
+    const StepReciprocal reciprocal = step_reciprocal(unsigned_steps);
     const std::uint64_t diagonal = std::uint64_t{0} - (rise == steps);
     const std::uint64_t step = (static_cast<std::uint64_t>(rise) * reciprocal.unit) | diagonal;
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
@@ -343,7 +385,6 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     };
     // Pixels in pairs, then the end pixel (offset(steps) = rise), which an even count has just
     // written: no branch on the parity.
-    std::uint32_t* const end = p + dx - dy * stride;
     for (auto pairs = static_cast<std::uint64_t>(steps + 1) / 2; pairs > 0; --pairs) {
         *p = value;
         advance();
