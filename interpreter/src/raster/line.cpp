@@ -808,6 +808,51 @@ bool all_inside(std::span<const Point> points, double x0, double y0, double x_en
 #endif
 }
 
+// Cohen-Sutherland region codes against the clip box [x0, x_end) x [y0, y_end): bit 0 left
+// of it, 1 below, 2 right, 3 above, and 16 or 32 (or both) when a coordinate is beyond the exact
+// range or NaN. A point beyond the range keeps its side bits: they only ever reject a segment
+// wholly beyond that side, which draws nothing however far out its ends are. Branch-free, since
+// where the points of a polyline lie around a band or a damaged rectangle is unpredictable.
+class RegionCoder {
+public:
+#if defined(__SSE2__)
+    RegionCoder(double x0, double y0, double x_end, double y_end)
+        : low_(_mm_set_pd(y0, x0)), high_(_mm_set_pd(y_end, x_end)),
+          limit_(_mm_set1_pd(exact_coordinate_limit)), sign_(_mm_set1_pd(-0.0)) {}
+
+    unsigned operator()(Point p) const {
+        const __m128d v = _mm_set_pd(p.y, p.x);
+        const int before = _mm_movemask_pd(_mm_cmplt_pd(v, low_));
+        const int after = _mm_movemask_pd(_mm_cmple_pd(high_, v));
+        const int far = _mm_movemask_pd(_mm_cmpnle_pd(_mm_andnot_pd(sign_, v), limit_));
+        return static_cast<unsigned>(before | after << 2 | far << 4);
+    }
+
+private:
+    __m128d low_;
+    __m128d high_;
+    __m128d limit_;
+    __m128d sign_;
+#else
+    RegionCoder(double x0, double y0, double x_end, double y_end)
+        : x0_(x0), y0_(y0), x_end_(x_end), y_end_(y_end) {}
+
+    unsigned operator()(Point p) const {
+        return static_cast<unsigned>(p.x < x0_) | static_cast<unsigned>(p.y < y0_) << 1 |
+               static_cast<unsigned>(p.x >= x_end_) << 2 |
+               static_cast<unsigned>(p.y >= y_end_) << 3 |
+               static_cast<unsigned>(!(std::fabs(p.x) <= exact_coordinate_limit)) << 4 |
+               static_cast<unsigned>(!(std::fabs(p.y) <= exact_coordinate_limit)) << 5;
+    }
+
+private:
+    double x0_;
+    double y0_;
+    double x_end_;
+    double y_end_;
+#endif
+};
+
 // An opaque solid 1-pixel polyline whose points all name pixels inside the clip box (of
 // non-negative pixels, so floor is truncation): each point converted once, each segment
 // walked straight on the memory from the end of the one before.
@@ -842,10 +887,10 @@ void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const
 
 // stroke_shape's opaque solid 1-pixel polyline: each segment drawn whole (a shared vertex
 // drawn twice in one opaque colour changes nothing, so the pixels are stroke_segments'), with
-// no pattern index. A vertex's code: 0 inside the clip box, else the sides it lies beyond (1
-// left, 2 right, 4 below, 8 above) when it is within the exact range, else 16 (far or not
-// finite). A segment whose ends share a side is invisible; one with both ends inside is walked
-// straight on the memory; any other is clipped to its visible steps.
+// no pattern index. A vertex's code (RegionCoder): 0 inside the clip box, else the sides it
+// lies beyond, 16 or more when it is far or not finite. A segment whose ends share a side is
+// invisible; one with both ends inside is walked straight on the memory; any other is clipped
+// to its visible steps.
 void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
                               PolylineClosure closure, const Stroke& stroke) {
     const DeviceBox& clip = canvas.clip();
@@ -856,16 +901,7 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
     const double y0 = clip.y0;
     const double x_end = clip.x1 + 1.0;
     const double y_end = clip.y1 + 1.0;
-    const auto code_of = [&](Point p) -> unsigned {
-        if (p.x >= x0 && p.x < x_end && p.y >= y0 && p.y < y_end) {
-            return 0;
-        }
-        if (!within_exact_limit(p)) {
-            return 16;
-        }
-        return (p.x < x0 ? 1u : 0u) | (p.x >= x_end ? 2u : 0u) | (p.y < y0 ? 4u : 0u) |
-               (p.y >= y_end ? 8u : 0u);
-    };
+    const RegionCoder code_of(x0, y0, x_end, y_end);
     const std::uint32_t value = stroke.color.argb;
     const std::ptrdiff_t stride = row_stride(canvas);
     std::uint32_t* const bottom = canvas.row(0);
