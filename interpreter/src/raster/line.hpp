@@ -276,6 +276,25 @@ inline constexpr auto step_reciprocals = [] {
     return table;
 }();
 
+// The 32-bit step of a walk of 1 … 255 steps: unit = ceil(2^32 / steps) and floor(2^31 /
+// steps). With F = rise·unit and A = 2^31 (or 2^31 - floor(2^31/steps)) the value
+// floor((k·F + A) / 2^32) is the minor offset of step k: every term is rounded up by less than
+// k·rise / 2^32 < steps^2 / 2^32 < 2^-16, below 1 / (2·steps) > 2^-9, the distance of any
+// true value from the next integer (the argument of opaque_walk_memory, with room to spare).
+struct ShortStepReciprocal {
+    std::uint64_t unit = 0;
+    std::uint64_t half_over_steps = 0;
+};
+
+inline constexpr auto short_step_reciprocals = [] {
+    std::array<ShortStepReciprocal, step_reciprocal_table_size> table{};
+    for (std::uint64_t steps = 1; steps < table.size(); ++steps) {
+        table[steps] = {((std::uint64_t{1} << 32) + steps - 1) / steps,
+                        (std::uint64_t{1} << 31) / steps};
+    }
+    return table;
+}();
+
 // The walk of stroke_line from the pixel at p (memory; rows `stride` pixels apart, downwards)
 // over (dx, dy) device pixels (y up) in one opaque colour, every step, with line_walk's tie
 // rule. Every pixel of the walk must lie in the buffer, and max(|dx|, |dy|) < 2^20.
@@ -287,7 +306,9 @@ inline constexpr auto step_reciprocals = [] {
 // (a multiple of 1 / (2·steps)) from the next integer, so every floor is exact. The carry
 // keeps the loop-carried chain at one addition a pixel, where the decision variable's
 // compare-and-correct needs four. A diagonal (rise = steps) takes F = A = 2^64 - 1: acc falls
-// by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries.
+// by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries. A line of
+// fewer than 256 steps keeps a 32-bit fraction instead, below the offset in one register
+// (short_step_reciprocals): 6.5 instructions a pixel instead of 8.
 //
 // The orientation of a random line is unpredictable, so the set-up selects by masks (sign
 // masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
@@ -305,30 +326,55 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     const std::int64_t y_negative = dy >> 63;
     const std::int64_t adx = (dx ^ x_negative) - x_negative;
     const std::int64_t ady = (dy ^ y_negative) - y_negative;
-    const std::ptrdiff_t x_delta = x_negative | 1;
-    const std::ptrdiff_t y_delta = (stride ^ ~y_negative) - ~y_negative; // dy < 0: one row down
+    // All ones when |dx| >= |dy|. The pairs that depend on it are swapped by masks: g++ makes
+    // a branch of std::max and std::min, or of selects of two values on one condition, and
+    // that branch is unpredictable.
     const std::int64_t x_major = (ady - adx - 1) >> 63;
-    const auto pick = [x_major](std::int64_t if_x, std::int64_t if_y) {
-        return if_y ^ ((if_x ^ if_y) & x_major);
-    };
-    const std::int64_t steps = pick(adx, ady);
-    const std::int64_t rise = adx ^ ady ^ steps;
-    const std::ptrdiff_t major_delta = pick(x_delta, y_delta);
-    const std::ptrdiff_t minor_delta = x_delta ^ y_delta ^ major_delta;
+    const std::int64_t length_swap = (adx ^ ady) & x_major;
+    const std::int64_t steps = ady ^ length_swap;
+    const std::int64_t rise = adx ^ length_swap;
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const std::ptrdiff_t major_delta = y_delta ^ swap;
+    const std::ptrdiff_t minor_delta = x_delta ^ swap;
     assert(steps < (std::int64_t{1} << 20));
     // Bresenham breaks a tie away from the start when it has the smaller major coordinate
     // (bias = steps), DDA when it has the smaller minor coordinate; else bias = steps - 1.
-    const std::int64_t major = pick(dx, dy);
-    const std::int64_t minor = dx ^ dy ^ major;
-    const bool away = (algorithm == LineAlgorithm::Bresenham ? major : minor) > 0;
+    // `toward` is all ones when the tie goes towards the start: the sign mask of the major
+    // (Bresenham) or minor (DDA) delta. The major delta is never 0 here (dy != 0); a minor
+    // delta of 0 (dx = 0, y-major) has rise 0, where the tie rule changes nothing.
+    const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
+    const auto toward = static_cast<std::uint64_t>(
+        (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
-    const StepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
-                                          ? step_reciprocals[unsigned_steps]
-                                          : step_reciprocal(unsigned_steps);
+    std::uint32_t* const end = p + dx - dy * stride;
+    if (unsigned_steps < step_reciprocal_table_size) {
+        // A short line: the fraction in 32 bits (exact, see short_step_reciprocals) below the
+        // minor offset itself, which the carries build up in the upper half. Its pixel is
+        // q[offset · minor_delta] with q the major position: no carry to test, and a diagonal
+        // (a step of 2^32 + e) needs no case of its own.
+        const ShortStepReciprocal reciprocal = short_step_reciprocals[unsigned_steps];
+        const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
+        std::uint64_t state = (std::uint64_t{1} << 31) - (reciprocal.half_over_steps & toward);
+        std::uint32_t* q = p;
+        const auto pixel = [&] {
+            q[static_cast<std::ptrdiff_t>(state >> 32) * minor_delta] = value;
+            state += step;
+            q += major_delta;
+        };
+        // In pairs, then the end pixel, as below.
+        for (auto pairs = (unsigned_steps + 1) / 2; pairs > 0; --pairs) {
+            pixel();
+            pixel();
+        }
+        *end = value;
+        return steps;
+    }
+    const StepReciprocal reciprocal = step_reciprocal(unsigned_steps);
     const std::uint64_t diagonal = std::uint64_t{0} - (rise == steps);
     const std::uint64_t step = (static_cast<std::uint64_t>(rise) * reciprocal.unit) | diagonal;
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
-    const std::uint64_t toward = std::uint64_t{away} - 1; // all ones unless away
     std::uint64_t acc =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
     const auto advance = [&] {
@@ -339,7 +385,6 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     };
     // Pixels in pairs, then the end pixel (offset(steps) = rise), which an even count has just
     // written: no branch on the parity.
-    std::uint32_t* const end = p + steps * major_delta + rise * minor_delta;
     for (auto pairs = static_cast<std::uint64_t>(steps + 1) / 2; pairs > 0; --pairs) {
         *p = value;
         advance();
