@@ -56,11 +56,6 @@ struct Player {
 constexpr std::size_t max_spare_bytes = std::size_t{8} << 20;
 thread_local std::vector<std::vector<band_command::ThinLine>> spare_band_lines;
 
-bool exact(Point p) {
-    return std::fabs(p.x) < raster::exact_coordinate_limit &&
-           std::fabs(p.y) < raster::exact_coordinate_limit; // false for NaN
-}
-
 // floor(v) for |v| < 2^40.
 std::int64_t floor_to_int(double v) {
     const auto truncated = static_cast<std::int64_t>(v);
@@ -159,7 +154,7 @@ void BandedSink::grow_bin(std::size_t band) {
 bool BandedSink::skipped_beyond(Point a, Point b, int& phase) const {
     const bool beyond = (a.y < y_begin_ && b.y < y_begin_) || (a.y >= y_end_ && b.y >= y_end_) ||
                         (a.x < x_begin_ && b.x < x_begin_) || (a.x >= x_end_ && b.x >= x_end_);
-    if (!beyond || !exact(a) || !exact(b)) {
+    if (!beyond || !raster::inside_exact_range(a) || !raster::inside_exact_range(b)) {
         return false;
     }
     const std::int64_t dx = floor_to_int(b.x) - floor_to_int(a.x);
@@ -342,7 +337,8 @@ void BandedSink::polyline_general(std::span<const Point> points, raster::Polylin
     // segment between exact end points, else the rasterizer itself on an empty clip box (the
     // phase does not depend on the clip box).
     if (points.size() == 2 && closure == raster::PolylineClosure::Open && stroke.mask == 0xFFFF &&
-        stroke.width <= 1 && exact(points[0]) && exact(points[1])) {
+        stroke.width <= 1 && raster::inside_exact_range(points[0]) &&
+        raster::inside_exact_range(points[1])) {
         const std::int64_t dx = floor_to_int(points[1].x) - floor_to_int(points[0].x);
         const std::int64_t dy = floor_to_int(points[1].y) - floor_to_int(points[0].y);
         const std::int64_t steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);

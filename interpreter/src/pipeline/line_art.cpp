@@ -1,6 +1,8 @@
 // LineArt: recording a segment's opaque solid 1-pixel strokes in runs, and drawing them again.
 #include "pipeline/line_art.hpp"
 
+#include "pipeline/device_space.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <span>
@@ -9,22 +11,6 @@
 namespace df::pipeline {
 
 namespace {
-
-bool exact(Point p) {
-    return std::fabs(p.x) < raster::exact_coordinate_limit &&
-           std::fabs(p.y) < raster::exact_coordinate_limit; // false for NaN
-}
-
-bool thin_opaque_solid(const raster::Stroke& stroke) {
-    return stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque();
-}
-
-// The pixel column or row of a coordinate within the exact range, held inside int's range (a
-// box only has to meet the same clip boxes, which lie inside the frame).
-int pixel_clamped(double v) {
-    constexpr double limit = 1073741824.0; // 2^30
-    return static_cast<int>(std::clamp(std::floor(v), -limit, limit));
-}
 
 // The Sink of a recording walk: strokes become runs, anything else ends the recording.
 class LineArtRecorder {
@@ -44,46 +30,28 @@ public:
         if (!ok_ || points.empty()) {
             return;
         }
-        if (!thin_opaque_solid(stroke) || !std::all_of(points.begin(), points.end(), exact) ||
+        if (!raster::thin_opaque_solid(stroke) ||
+            !std::all_of(points.begin(), points.end(), raster::inside_exact_range) ||
             art_.points.size() + points.size() + 1 > max_line_art_points) {
             fail();
             return;
         }
-        const std::uint32_t argb = stroke.color.argb;
-        std::size_t next = 0; // the first point not yet in a run
         // A line that goes on from the end of the last run, in its colour, extends it (a
-        // drawing of line instructions from the pen).
-        if (!art_.runs.empty() && open_run_) {
-            LineArt::Run& last = art_.runs.back();
-            if (last.argb == argb && last.algorithm == stroke.algorithm &&
-                last.count < line_art_run + 1 && last.count >= 1) {
-                const Point end = art_.points[last.first + last.count - 1];
-                if (end.x == points[0].x && end.y == points[0].y) {
-                    next = 1;
-                    while (next < points.size() && last.count < line_art_run + 1) {
-                        art_.points.push_back(points[next++]);
-                        ++last.count;
-                    }
-                }
-            }
+        // drawing of line instructions from the pen); else the points start a run.
+        if (!continues_last_run(points[0], stroke)) {
+            start_run(points[0], stroke);
         }
-        if (next == 0) {
-            start_run(points[0], argb, stroke.algorithm);
-            next = 1;
-        }
-        // Runs share their end points: the next run starts at the last run's last point.
-        while (next < points.size()) {
-            LineArt::Run& last = art_.runs.back();
-            if (last.count == line_art_run + 1) {
-                start_run(art_.points[last.first + last.count - 1], argb, stroke.algorithm);
-                continue;
+        // Runs share their end points: a full run's last point starts the next.
+        for (const Point& p : points.subspan(1)) {
+            if (art_.runs.back().count == line_art_run + 1) {
+                start_run(art_.points.back(), stroke);
             }
-            art_.points.push_back(points[next++]);
+            art_.points.push_back(p);
             ++art_.runs.back().count;
         }
         open_run_ = true;
         if (closure == raster::PolylineClosure::Closed && points.size() >= 2) {
-            start_run(points.back(), argb, stroke.algorithm);
+            start_run(points.back(), stroke);
             art_.points.push_back(points[0]);
             ++art_.runs.back().count;
             open_run_ = false; // its end is the first point, not the pen
@@ -102,12 +70,21 @@ public:
     void boundary(Point, Color, const raster::Paint&) { fail(); }
 
 private:
-    void start_run(Point first, std::uint32_t argb, LineAlgorithm algorithm) {
+    bool continues_last_run(Point first, const raster::Stroke& stroke) const {
+        if (art_.runs.empty() || !open_run_) {
+            return false;
+        }
+        const LineArt::Run& last = art_.runs.back();
+        const Point end = art_.points.back();
+        return last.argb == stroke.color.argb && last.algorithm == stroke.algorithm &&
+               end.x == first.x && end.y == first.y;
+    }
+    void start_run(Point first, const raster::Stroke& stroke) {
         LineArt::Run run;
         run.first = static_cast<std::uint32_t>(art_.points.size());
         run.count = 1;
-        run.argb = argb;
-        run.algorithm = algorithm;
+        run.argb = stroke.color.argb;
+        run.algorithm = stroke.algorithm;
         art_.points.push_back(first);
         art_.runs.push_back(run);
     }
@@ -142,7 +119,7 @@ bool record_line_art(const SegmentView& segment, const Transform2D& to_device, C
             y1 = std::max(y1, p[i].y);
         }
         // A Bresenham or DDA walk stays inside the box of its end pixels.
-        run.box = {pixel_clamped(x0), pixel_clamped(y0), pixel_clamped(x1), pixel_clamped(y1)};
+        run.box = {pixel_of(x0), pixel_of(y0), pixel_of(x1), pixel_of(y1)};
     }
     return true;
 }

@@ -40,7 +40,7 @@ public:
         }
         // The line instruction's case, where the per-line set-up is what counts.
         if (points.size() == 2 && closure == raster::PolylineClosure::Open &&
-            stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+            raster::thin_opaque_solid(stroke)) {
             lines_.line(points[0], points[1], stroke.color.argb, stroke.algorithm, phase);
             return;
         }

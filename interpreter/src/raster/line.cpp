@@ -1008,7 +1008,7 @@ void stroke_polyline(Canvas& canvas, std::span<const Point> points, PolylineClos
 
 void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure closure,
                   const Stroke& stroke) {
-    if (points.size() >= 2 && stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque()) {
+    if (points.size() >= 2 && thin_opaque_solid(stroke)) {
         stroke_thin_opaque_shape(canvas, points, closure, stroke);
         return;
     }

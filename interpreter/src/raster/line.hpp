@@ -215,6 +215,17 @@ struct Stroke {
     LineAlgorithm algorithm = LineAlgorithm::Bresenham;
 };
 
+// The strokes the fast paths of this file take: solid, 1 pixel wide, opaque.
+constexpr bool thin_opaque_solid(const Stroke& stroke) {
+    return stroke.mask == 0xFFFF && stroke.width <= 1 && stroke.color.opaque();
+}
+
+// Whether both coordinates lie strictly inside the lines' exact range (false for NaN): what a
+// recording of device points (bands, line art) keeps exact.
+inline bool inside_exact_range(Point p) {
+    return std::fabs(p.x) < exact_coordinate_limit && std::fabs(p.y) < exact_coordinate_limit;
+}
+
 // A 1-pixel solid line from a to b (both end points included). Opaque colours are written,
 // translucent ones blended (source over); no pixel of one line is visited twice.
 void draw_line(Canvas& canvas, Point a, Point b, Color color,
