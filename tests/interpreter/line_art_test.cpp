@@ -1,6 +1,7 @@
 // Line art (a segment's opaque solid 1-pixel strokes recorded in device space, in runs with
 // boxes) against the walk: drawn into any clip box it gives the walk's pixels, and it is kept
 // only for segments that draw nothing else.
+#include "pipeline/bounds_sink.hpp"
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
 #include "pipeline/line_art.hpp"
@@ -180,6 +181,42 @@ TEST_CASE("Line art drawn into any clip box gives the walk's pixels") {
         }
     }
     CHECK(kept > 400);
+}
+
+TEST_CASE("Line art's bounds equal the bounds walk's for the segment it was recorded from") {
+    const std::uint64_t seed = 1213;
+    std::mt19937_64 rng(seed);
+    CAPTURE(seed);
+    df::View view;
+    view.width = width;
+    view.height = height;
+    const auto space = df::pipeline::device_space(view);
+    REQUIRE(space);
+    int empty = 0;
+    for (int trial = 0; trial < 1000; ++trial) {
+        df::DisplayFile file;
+        file.create_segment(1);
+        line_art_segment(file, rng, false);
+        file.close_segment();
+        // Some far off the frame, so that clipped and empty bounds are compared too.
+        const df::Transform2D to_device =
+            space->window_to_device *
+            (trial % 5 == 0 ? df::Transform2D::translate(static_cast<double>(rng() % 400) - 200,
+                                                         static_cast<double>(rng() % 300) - 150)
+                            : random_transform(rng));
+        const auto row = file.segment(1);
+        REQUIRE(row);
+        df::pipeline::LineArt art;
+        REQUIRE(df::pipeline::record_line_art(file.view(*row), to_device, view.background,
+                                              space->clip_rect, art));
+        const df::DeviceBounds walked =
+            df::pipeline::bounds_of(file.view(*row), to_device, *space, view.background);
+        const df::DeviceBounds from_art = df::pipeline::bounds_of(art, *space);
+        CAPTURE(trial, walked.x0, walked.y0, walked.x1, walked.y1);
+        REQUIRE(from_art == walked);
+        empty += walked.empty();
+    }
+    CHECK(empty > 0);
 }
 
 TEST_CASE("A segment with anything but opaque solid 1-pixel strokes is not line art") {

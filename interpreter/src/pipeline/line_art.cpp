@@ -141,4 +141,23 @@ void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
     }
 }
 
+DeviceBounds bounds_of(const LineArt& art, const DeviceSpace& space) {
+    if (art.runs.empty()) {
+        return DeviceBounds{};
+    }
+    raster::DeviceBox all = art.runs.front().box;
+    for (const LineArt::Run& run : art.runs) {
+        all = {std::min(all.x0, run.box.x0), std::min(all.y0, run.box.y0),
+               std::max(all.x1, run.box.x1), std::max(all.y1, run.box.y1)};
+    }
+    // BoundsSink pads a thin stroke's points by one pixel (the boxes are pixel_of values,
+    // within ±2^30, so padding them cannot overflow).
+    const raster::DeviceBox& clip = space.clip_pixels;
+    const DeviceBounds b{static_cast<int>(std::max<long long>(all.x0 - 1LL, clip.x0)),
+                         static_cast<int>(std::max<long long>(all.y0 - 1LL, clip.y0)),
+                         static_cast<int>(std::min<long long>(all.x1 + 1LL, clip.x1)),
+                         static_cast<int>(std::min<long long>(all.y1 + 1LL, clip.y1))};
+    return b.empty() ? DeviceBounds{} : b;
+}
+
 } // namespace df::pipeline

@@ -8,6 +8,7 @@
 // runs is written twice in one colour), clipped to exactly the walk's pixels inside the box.
 #pragma once
 
+#include "pipeline/device_space.hpp"
 #include "pipeline/segment_walker.hpp"
 #include "raster/canvas.hpp"
 #include "raster/line.hpp"
@@ -54,5 +55,9 @@ bool record_line_art(const SegmentView& segment, const Transform2D& to_device, C
 
 // Draws the recorded segment into the canvas: the pixels of the walk inside its clip box.
 void draw_line_art(const LineArt& art, raster::Canvas& canvas);
+
+// The segment's bounds as bounds_of(segment, ...) (bounds_sink.hpp) gives them for the segment
+// the art was recorded from: its strokes' end pixels padded by one, within space.clip_pixels.
+DeviceBounds bounds_of(const LineArt& art, const DeviceSpace& space);
 
 } // namespace df::pipeline

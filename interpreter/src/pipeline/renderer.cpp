@@ -240,9 +240,13 @@ struct Renderer::Impl {
         // The segment's device geometry when it is line art (line_art.hpp), for art_revision:
         // recorded when a revision is drawn into damage the second time, so that a segment that
         // moves every frame is never recorded, and one that stays is no longer walked.
+        // A segment bounded exactly (one of a few that changed) is recorded at once, so that
+        // its first drawing and its bounds come from one walk; a segment whose contents were
+        // not line art is not tried again until they change (art_contents_revision).
         enum class Art : std::uint8_t { Unknown, Kept, NotArt };
         Art art_state = Art::Unknown;
         std::uint64_t art_revision = 0;
+        std::uint64_t art_contents_revision = 0;
         bool touched = false;
         std::uint64_t touched_revision = 0;
         pipeline::LineArt art;
@@ -288,6 +292,13 @@ struct Renderer::Impl {
         if (art_points >= max_art_points) {
             return nullptr;
         }
+        return record_art(e, file, space, view, row) ? &e.art : nullptr;
+    }
+
+    // Records the row's line art for its revision (see CacheEntry::art); false when it is not
+    // line art.
+    bool record_art(CacheEntry& e, const DisplayFile& file, const pipeline::DeviceSpace& space,
+                    const View& view, const Segment& row) {
         art_points -= e.art.points.size();
         const bool kept = pipeline::record_line_art(
             file.view(row), space.window_to_device * row.attributes.transform, view.background,
@@ -295,7 +306,27 @@ struct Renderer::Impl {
         art_points += e.art.points.size();
         e.art_state = kept ? CacheEntry::Art::Kept : CacheEntry::Art::NotArt;
         e.art_revision = row.revision;
-        return kept ? &e.art : nullptr;
+        e.art_contents_revision = row.contents_revision;
+        return kept;
+    }
+
+    // fill, for one of a few changed segments: from a recording of its line art where it is
+    // some (the recording walk gives the bounds too, and the art draws it into the damage
+    // without a second walk), else by the bounds walk. Not on the pool's threads (art_points).
+    void fill_exactly(CacheEntry& e, const DisplayFile& file, const pipeline::DeviceSpace& space,
+                      const View& view, const Segment& row) {
+        const bool try_art = row.attributes.highlighting != Highlighting::On &&
+                             art_points < max_art_points &&
+                             !(e.art_state == CacheEntry::Art::NotArt &&
+                               e.art_contents_revision == row.contents_revision);
+        if (!try_art || !record_art(e, file, space, view, row)) {
+            fill(e, file, space, view, row);
+            return;
+        }
+        e.bounds = pipeline::bounds_of(e.art, space);
+        e.raster_operation = false;
+        e.revision = row.revision;
+        e.exact = true;
     }
 
     static void fill(CacheEntry& e, const DisplayFile& file, const pipeline::DeviceSpace& space,
@@ -414,7 +445,13 @@ struct Renderer::Impl {
         }
         changed.clear();
         const unsigned threads = pool.threads();
-        if (threads < 2 || stale.size() < 64) {
+        if (stale.size() < 64) {
+            for (const auto& [row, e] : stale) {
+                fill_exactly(*e, file, space, view, *row);
+            }
+            return;
+        }
+        if (threads < 2) {
             for (const auto& [row, e] : stale) {
                 fill(*e, file, space, view, *row);
             }
