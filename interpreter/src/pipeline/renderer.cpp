@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <condition_variable>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -23,6 +25,10 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace df {
 
@@ -722,10 +728,9 @@ struct Renderer::Impl {
         }
     }
 
-    // order_bounds as four arrays (an empty box as one no rectangle meets), so that the test
-    // of every segment against a damaged rectangle is a loop the compiler vectorises.
+    // order_bounds as four arrays (an empty box as one no rectangle meets), so that the boxes
+    // are tested against a damaged rectangle four at a time.
     std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
-    std::vector<std::uint32_t> hits;
 
     void split_bounds() {
         const std::size_t n = order_bounds.size();
@@ -733,7 +738,6 @@ struct Renderer::Impl {
         bounds_y0.resize(n);
         bounds_x1.resize(n);
         bounds_y1.resize(n);
-        hits.resize(n);
         for (std::size_t k = 0; k < n; ++k) {
             DeviceBox b = order_bounds[k];
             if (b.empty()) {
@@ -747,42 +751,64 @@ struct Renderer::Impl {
         }
     }
 
-    // The segments of order whose bounds meet d (not empty), in order, and their entries.
+    // The segments of order whose bounds meet d (not empty), in order, and their entries. A
+    // rectangle meets a few dozen segments of a thousand: the boxes are tested 16 at a time
+    // into a bit mask (SSE2 where there is SSE2), and a group without a hit costs one test.
     void touching(const DeviceBox& d, std::span<const Segment* const> order,
                   std::vector<const Segment*>& out, std::vector<CacheEntry*>& out_entries) {
         out.clear();
         out_entries.clear();
         const std::size_t n = order.size();
-        const int* __restrict x0 = bounds_x0.data();
-        const int* __restrict y0 = bounds_y0.data();
-        const int* __restrict x1 = bounds_x1.data();
-        const int* __restrict y1 = bounds_y1.data();
-        std::uint32_t* __restrict hit = hits.data();
-        const int dx0 = d.x0, dy0 = d.y0, dx1 = d.x1, dy1 = d.y1;
-        for (std::size_t k = 0; k < n; ++k) {
-            hit[k] = static_cast<std::uint32_t>((x0[k] <= dx1) & (dx0 <= x1[k]) & (y0[k] <= dy1) &
-                                                (dy0 <= y1[k]));
-        }
-        // A rectangle meets a few dozen segments of a thousand: groups of eight without a hit
-        // are passed over with one test.
-        const auto take = [&](std::size_t k) {
-            if (hit[k]) {
-                out.push_back(order[k]);
-                out_entries.push_back(order_entries[k]);
+        const int* x0 = bounds_x0.data();
+        const int* y0 = bounds_y0.data();
+        const int* x1 = bounds_x1.data();
+        const int* y1 = bounds_y1.data();
+        // Bit j of the result: box k + j meets d.
+        const auto meets = [&](std::size_t k, std::size_t count) {
+            std::uint32_t bits = 0;
+            for (std::size_t j = 0; j < count; ++j) {
+                const bool hit = (x0[k + j] <= d.x1) & (d.x0 <= x1[k + j]) & (y0[k + j] <= d.y1) &
+                                 (d.y0 <= y1[k + j]);
+                bits |= static_cast<std::uint32_t>(hit) << j;
+            }
+            return bits;
+        };
+        const auto take = [&](std::size_t k, std::uint32_t bits) {
+            for (; bits != 0; bits &= bits - 1) {
+                const std::size_t i = k + static_cast<std::size_t>(std::countr_zero(bits));
+                out.push_back(order[i]);
+                out_entries.push_back(order_entries[i]);
             }
         };
         std::size_t k = 0;
-        for (; k + 8 <= n; k += 8) {
-            if ((hit[k] | hit[k + 1] | hit[k + 2] | hit[k + 3] | hit[k + 4] | hit[k + 5] |
-                 hit[k + 6] | hit[k + 7]) == 0) {
-                continue;
-            }
-            for (std::size_t j = k; j < k + 8; ++j) {
-                take(j);
+#if defined(__SSE2__)
+        const __m128i left = _mm_set1_epi32(d.x0);
+        const __m128i bottom = _mm_set1_epi32(d.y0);
+        const __m128i right = _mm_set1_epi32(d.x1);
+        const __m128i top = _mm_set1_epi32(d.y1);
+        // The sign bits of four boxes that miss d: x0 > d.x1, d.x0 > x1, y0 > d.y1 or d.y0 > y1.
+        const auto misses = [&](std::size_t i) {
+            const auto load = [i](const int* v) {
+                __m128i value;
+                std::memcpy(&value, v + i, sizeof value);
+                return value;
+            };
+            const __m128i miss = _mm_or_si128(
+                _mm_or_si128(_mm_cmpgt_epi32(load(x0), right), _mm_cmpgt_epi32(left, load(x1))),
+                _mm_or_si128(_mm_cmpgt_epi32(load(y0), top), _mm_cmpgt_epi32(bottom, load(y1))));
+            return static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(miss)));
+        };
+        for (; k + 16 <= n; k += 16) {
+            const std::uint32_t hit =
+                ~(misses(k) | misses(k + 4) << 4 | misses(k + 8) << 8 | misses(k + 12) << 12) &
+                0xFFFFu;
+            if (hit != 0) {
+                take(k, hit);
             }
         }
-        for (; k < n; ++k) {
-            take(k);
+#endif
+        for (; k < n; k += 16) {
+            take(k, meets(k, std::min<std::size_t>(16, n - k)));
         }
     }
 
