@@ -176,22 +176,27 @@ struct Snapshot {
 
 // Adds to damage the old and new bounds of every segment that changed, appeared or went away
 // between two snapshots.
-void add_changes(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage) {
+// `changed` is scratch space.
+void add_changes(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage,
+                 std::vector<std::size_t>& changed) {
     const std::size_t n = from.segments.size();
     // Usually both list the same names in the same order (no segment created, deleted or
-    // renamed): then they are compared row by row, without sorting.
+    // renamed): then they are compared row by row, without sorting, in one pass that notes
+    // the rows whose revision changed.
     bool same_rows = n == to.segments.size();
+    changed.clear();
     for (std::size_t i = 0; same_rows && i < n; ++i) {
-        same_rows = from.segments[i].name == to.segments[i].name;
+        const SegmentState& a = from.segments[i];
+        const SegmentState& b = to.segments[i];
+        same_rows = a.name == b.name;
+        if (a.revision != b.revision) {
+            changed.push_back(i);
+        }
     }
     if (same_rows) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const SegmentState& a = from.segments[i];
-            const SegmentState& b = to.segments[i];
-            if (a.revision != b.revision) {
-                add_damage(damage, a.bounds);
-                add_damage(damage, b.bounds);
-            }
+        for (const std::size_t i : changed) {
+            add_damage(damage, from.segments[i].bounds);
+            add_damage(damage, to.segments[i].bounds);
         }
         return;
     }
@@ -395,8 +400,11 @@ struct Renderer::Impl {
     // conservative ones without a walk (fill_loosely). The map's nodes are made first, on
     // this thread, so that the workers only write into distinct entries. row_entries[i] is
     // then row i's entry (none for an invisible or empty row).
+    //
+    // In the same pass: `now` gets every row's state (name, revision, bounds), and
+    // frame_order the visible, non-empty rows in drawing order (pipeline::drawing_order's).
     void refresh(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
-                 std::span<const Segment> rows) {
+                 std::span<const Segment> rows, Snapshot& now) {
         use_view(view);
         forget_deleted(file);
         stale.clear();
@@ -404,11 +412,20 @@ struct Renderer::Impl {
         if (by_row.size() != rows.size()) {
             by_row.assign(rows.size(), RowCache{});
         }
+        now.segments.resize(rows.size());
+        frame_order.clear();
+        bool by_priority = true; // frame_order is sorted already
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const Segment& row = rows[i];
+            SegmentState& state = now.segments[i];
+            state = {row.name, row.revision, DeviceBox{}};
             if (row.attributes.visibility != Visibility::Visible || row.size == 0) {
                 continue;
             }
+            by_priority = by_priority &&
+                          (frame_order.empty() ||
+                           !(row.attributes.priority < frame_order.back()->attributes.priority));
+            frame_order.push_back(&row);
             // The entry of the row found at this place last time, when it is the same name:
             // no hashing for a display file whose table did not change, and no look at the
             // entry itself while the row's revision stays what it was.
@@ -419,6 +436,7 @@ struct Renderer::Impl {
                 known.take(*known.entry);
             }
             row_entries[i] = known.entry;
+            state.bounds = known.bounds; // changed rows' are set below
             if (known.revision != row.revision) {
                 changed.push_back({&row, known.entry});
                 changed_rows.push_back(i);
@@ -431,8 +449,21 @@ struct Renderer::Impl {
         // The rows' copies follow their entries.
         for (const std::size_t i : changed_rows) {
             by_row[i].take(*by_row[i].entry);
+            now.segments[i].bounds = by_row[i].bounds;
         }
         changed_rows.clear();
+        if (!by_priority) {
+            std::stable_sort(frame_order.begin(), frame_order.end(),
+                             [](const Segment* a, const Segment* b) {
+                                 return a->attributes.priority < b->attributes.priority;
+                             });
+        }
+    }
+    std::vector<const Segment*> frame_order;
+    std::vector<std::size_t> changed_positions; // add_changes' scratch space
+
+    void add_changes_of(const Snapshot& from, const Snapshot& to, std::vector<DeviceBox>& damage) {
+        add_changes(from, to, damage, changed_positions);
     }
 
     // refresh's filling of the entries in `changed` and `stale`.
@@ -671,7 +702,7 @@ struct Renderer::Impl {
         if (!space) {
             return false;
         }
-        add_changes(behind, ahead, catch_up);
+        add_changes(behind, ahead, catch_up, changed_positions);
         long long changed_area = 0;
         for (DeviceBox& d : catch_up) {
             d = intersect(d, space->clip_pixels);
@@ -943,29 +974,20 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.back = 1 - s.back;
         return s.frame.front();
     }
-    const auto order = pipeline::drawing_order(file);
     bool whole = false;
     const std::span<const Segment> rows = file.segments();
-    s.refresh(file, *space, view, rows);
-    now.segments.resize(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        SegmentState& state = now.segments[i];
-        state = {rows[i].name, rows[i].revision, DeviceBox{}};
-        if (s.row_entries[i] != nullptr) {
-            const Impl::RowCache& known = s.by_row[i];
-            state.bounds = known.bounds;
-            whole = whole || known.raster_operation;
-        }
-    }
-    now.whole = whole;
-    // The bounds in drawing order, from the states above (order points into rows).
+    s.refresh(file, *space, view, rows, now);
+    const std::span<const Segment* const> order = s.frame_order;
+    // The bounds in drawing order, from the states (order points into rows).
     s.order_bounds.clear();
     s.order_entries.clear();
     for (const Segment* row : order) {
         const auto i = static_cast<std::size_t>(row - rows.data());
         s.order_bounds.push_back(now.segments[i].bounds);
         s.order_entries.push_back(s.row_entries[i]);
+        whole = whole || s.by_row[i].raster_operation;
     }
+    now.whole = whole;
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
     std::vector<DeviceBox>& damage = s.frame_damage;
@@ -973,7 +995,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     const bool can_patch =
         s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
     if (can_patch) {
-        add_changes(old, now, damage);
+        s.add_changes_of(old, now, damage);
     }
     long long damaged_area = 0;
     for (DeviceBox& d : damage) {
