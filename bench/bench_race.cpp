@@ -407,6 +407,120 @@ void print_agreement_table(const std::vector<Row>& rows) {
     }
 }
 
+// The targets of issue 6, judged from this run's medians (only where the run has the columns a
+// target needs). Absolute targets are set on the reference machine of workloads.md; here they
+// are scaled by how much slower this machine runs the same textbook code in this run.
+struct Target {
+    WorkloadId id;
+    std::string what;
+    double value = 0.0;
+    double goal = 0.0;
+    bool at_least = true; // value >= goal, else value <= goal
+};
+
+std::optional<double> median_of(const Options& options, const Row& row, std::string_view name) {
+    for (std::size_t i = 0; i < options.implementations.size(); ++i) {
+        if (options.implementations[i] == name && row.stats[i]) {
+            return row.stats[i]->median;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<Target> targets_of(const Options& options, const std::vector<Row>& rows) {
+    std::vector<Target> out;
+    const Row* w6 = nullptr;
+    for (const Row& row : rows) {
+        if (row.id == WorkloadId::W6) {
+            w6 = &row;
+        }
+    }
+    for (const Row& row : rows) {
+        const auto ours = median_of(options, row, "ours");
+        if (!ours || *ours <= 0.0) {
+            continue;
+        }
+        const auto faster = [&](std::string_view peer, double goal) {
+            if (const auto t = median_of(options, row, peer)) {
+                out.push_back({row.id, fmt::format("{} time / ours", peer), *t / *ours, goal});
+            }
+        };
+        const auto two_threads = [&] {
+            if (const auto t = median_of(options, row, "ours-2t"); t && *t > 0.0) {
+                out.push_back({row.id, "ours / ours-2t (two threads)", *ours / *t, 1.7});
+            }
+        };
+        // ours scaled to the reference machine: times the reference textbook / this run's.
+        const auto scaled = [&](double reference_textbook, double goal, const char* unit) {
+            if (const auto t = median_of(options, row, "textbook"); t && *t > 0.0) {
+                out.push_back({row.id, fmt::format("ours at the reference scale ({})", unit),
+                               *ours * reference_textbook / *t, goal, false});
+            }
+        };
+        switch (row.id) {
+        case WorkloadId::W1:
+            faster("cairo", 6.0);
+            faster("sdl2", 1.0);
+            break;
+        case WorkloadId::W2:
+            scaled(38.0, 30.0, "ns");
+            faster("cairo", 20.0);
+            faster("sdl2", 4.0);
+            break;
+        case WorkloadId::W3:
+            faster("cairo", 1.5);
+            two_threads();
+            break;
+        case WorkloadId::W4o:
+            faster("cairo", 25.0);
+            break;
+        case WorkloadId::W4f:
+            faster("cairo", 3.0);
+            break;
+        case WorkloadId::W5c:
+            if (const auto t = median_of(options, row, "textbook"); t && *t > 0.0) {
+                out.push_back(
+                    {row.id, "ours / textbook (std::fill of the frame)", *ours / *t, 1.5, false});
+            }
+            break;
+        case WorkloadId::W5r:
+            // 1,000 rectangles of 100x100 pixels: ns per rectangle to pixels per ns.
+            out.push_back({row.id, "Gpix/s", 10000.0 / *ours, 12.0});
+            break;
+        case WorkloadId::W6:
+            scaled(2.65, 1.5, "ms");
+            faster("cairo", 15.0);
+            faster("sdl2", 2.0);
+            two_threads();
+            break;
+        case WorkloadId::W7:
+            if (w6 != nullptr) {
+                if (const auto full = median_of(options, *w6, "ours"); full && *full > 0.0) {
+                    out.push_back({row.id, "ours W7 / ours W6", *ours / *full, 0.10, false});
+                }
+            }
+            break;
+        default:
+            break;
+        }
+    }
+    return out;
+}
+
+void print_targets(const Options& options, const std::vector<Row>& rows) {
+    const std::vector<Target> targets = targets_of(options, rows);
+    if (targets.empty() || options.size != WorkloadSize::Full) {
+        return;
+    }
+    fmt::print("\nTargets (issue 6), from this run's medians:\n\n| workload | measure | this run | "
+               "target | met |\n|---|---|---:|---:|---|\n");
+    for (const Target& t : targets) {
+        const bool met = t.at_least ? t.value >= t.goal : t.value <= t.goal;
+        fmt::print("| {} | {} | {:.2f} | {} {} | {} |\n", df::bench::workload_name(t.id), t.what,
+                   t.value, t.at_least ? ">=" : "<=", t.goal, met ? "yes" : "**no**");
+    }
+}
+
 // --check: what docs/performance-race.md promises about the pictures.
 bool agreement_holds(const std::vector<Row>& rows) {
     constexpr double frame_pixels = double{df::bench::frame_width} * df::bench::frame_height;
@@ -466,6 +580,7 @@ int run_race(const Options& options) {
     }
     print_timing_table(options, rows);
     print_agreement_table(rows);
+    print_targets(options, rows);
     return options.check && !agreement_holds(rows) ? 1 : 0;
 }
 
