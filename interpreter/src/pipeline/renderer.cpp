@@ -858,8 +858,21 @@ struct Renderer::Impl {
         const std::size_t n = order.size();
         order_bounds.resize(n);
         order_entries.resize(n);
+        // The entries by row position, as refresh finds them: no hashing while the table
+        // stays as it was.
+        const std::span<const Segment> rows = file.segments();
+        if (by_row.size() != rows.size()) {
+            by_row.assign(rows.size(), RowCache{});
+        }
         for (std::size_t i = 0; i < n; ++i) {
-            order_entries[i] = &cache[order[i]->name];
+            const Segment& row = *order[i];
+            RowCache& known = by_row[static_cast<std::size_t>(&row - rows.data())];
+            if (known.entry == nullptr || known.name != row.name) {
+                known.entry = &cache[row.name];
+                known.name = row.name;
+                known.take(*known.entry);
+            }
+            order_entries[i] = known.entry;
         }
         // Bounds of order[first, last); whether any of them holds a raster operation.
         const auto bound = [&](std::size_t first, std::size_t last) {
