@@ -181,15 +181,19 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
             line.argb_dda & ThinLine::dda ? LineAlgorithm::Dda : LineAlgorithm::Bresenham;
         const int x = line.x();
         const int y = line.y();
-        const int end_y = y + line.dy();
+        const int dy = line.dy();
+        const int end_y = y + dy;
+        const int down = dy & (dy >> 31); // dy when negative (masks, as in record_thin_line)
+        const int low = y + down;
+        const int high = end_y - down;
         // A line that goes on into the band below is drawn whole: that band is drawn after
         // this one, and draws this line again in its order, so what it wrote there is
         // overwritten as it should be (by the clear, by the line itself or by what follows).
         // One that reaches further is clipped like the others: drawn whole it would be drawn
         // again in every band it crosses, twice its pixels in all.
-        if (std::max(y, end_y) <= y1 && std::min(y, end_y) >= y0 - how_.band_rows) {
-            raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), line.dy(),
-                                       algorithm, argb);
+        if ((high <= y1) & (low >= y0 - how_.band_rows)) {
+            raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), dy, algorithm,
+                                       argb);
             continue;
         }
         // Into the bands above, which are drawn, or across more than the band below: the

@@ -147,6 +147,11 @@ public:
     // Whether the probe sent the picture to the direct path; from then on the caller may walk
     // straight into direct_sink() (drawing on the whole clip box), skipping this sink's calls.
     bool drawing_directly() const { return direct_; }
+    // Whether the probe may still send the picture to the direct path (else the caller need
+    // not look at drawing_directly() again).
+    bool probing() const {
+        return !direct_ && how_.banding == Banding::Auto && probed_ < how_.probe;
+    }
     RasterSink& direct_sink() { return direct_sink_; }
 
 private:
@@ -180,10 +185,17 @@ private:
         const auto y1 = static_cast<int>(b.y);
         const int dx = static_cast<int>(b.x) - x0;
         const int dy = y1 - y0;
-        const int steps = std::max(dx < 0 ? -dx : dx, dy < 0 ? -dy : dy);
+        // In masks rather than std::min and std::max, which g++ compiled to branches that
+        // W2's random directions mispredicted half the time (0.5 a line).
+        const int x_sign = dx >> 31; // -1 when negative (C++20: arithmetic shift)
+        const int y_sign = dy >> 31;
+        const int x_steps = (dx ^ x_sign) - x_sign;
+        const int y_steps = (dy ^ y_sign) - y_sign;
+        const int more = x_steps - y_steps;
+        const int steps = y_steps + (more & ~(more >> 31));
         phase = ((phase & 15) + steps + 1) & 15;
-        const std::size_t first = band_of_row_[static_cast<std::size_t>(std::min(y0, y1))];
-        const std::size_t last = band_of_row_[static_cast<std::size_t>(std::max(y0, y1))];
+        const std::size_t first = band_of_row_[static_cast<std::size_t>(y0 + (dy & y_sign))];
+        const std::size_t last = band_of_row_[static_cast<std::size_t>(y1 - (dy & y_sign))];
         const band_command::ThinLine line{
             static_cast<std::uint32_t>(x0) | static_cast<std::uint32_t>(y0) << 16,
             (static_cast<std::uint32_t>(dx) & 0xFFFFu) | static_cast<std::uint32_t>(dy) << 16,
