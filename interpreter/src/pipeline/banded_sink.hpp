@@ -128,6 +128,16 @@ public:
         }
         polyline_general(points, closure, stroke, phase);
     }
+    // polyline({a, b}, Open, stroke, phase) for a stroke that is raster::thin_opaque_solid.
+    [[gnu::always_inline]] void thin_line(Point a, Point b, const raster::Stroke& stroke,
+                                          int& phase) {
+        if (thin_lines_ && inside(a, b)) {
+            record_thin_line(a, b, stroke, phase);
+            return;
+        }
+        const Point ends[2] = {a, b};
+        polyline(ends, raster::PolylineClosure::Open, stroke, phase);
+    }
     void shape(std::span<const Point> points, raster::PolylineClosure closure,
                const raster::Stroke& stroke);
     void area(std::span<const Point> points, const AreaStyle& style);

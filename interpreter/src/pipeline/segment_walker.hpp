@@ -72,6 +72,9 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 //   text(Point anchor, std::string_view, int scale, TextDirection, Color)
 //   flood(Point seed, const raster::Paint&) ; boundary(Point seed, Color border, const Paint&)
 //   pick_id(std::int32_t)   // the pick id of the primitives that follow
+//   thin_line(Point a, Point b, const raster::Stroke&, int& phase)
+//            // optional: polyline({a, b}, Open, stroke, phase) for a stroke that is
+//            // raster::thin_opaque_solid
 enum class Filled : std::uint8_t { No, Yes };
 
 // Scratch space for device points, kept by a caller that walks many segments so that a walk
@@ -91,8 +94,10 @@ public:
         : SegmentWalker(view, to_device, background, visible, sink, own_buffers_) {}
     SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
                   const clip::ClipRect& visible, Sink& sink, WalkBuffers& buffers)
-        : view_(view), to_device_(to_device), background_(background), visible_(visible),
-          sink_(sink), points_(buffers.points), curve_(buffers.curve), device_pen_(device(pen_)) {
+        : view_(view), to_device_(to_device),
+          axis_aligned_(to_device.b() == 0.0 && to_device.d() == 0.0), background_(background),
+          visible_(visible), sink_(sink), points_(buffers.points), curve_(buffers.curve),
+          device_pen_(device(pen_)) {
         update_stroke();
     }
     SegmentWalker(const SegmentWalker&) = delete;
@@ -132,6 +137,7 @@ public:
     void operator()(const op::SetColor& o) {
         state_.color = o.color;
         stroke_.color = o.color;
+        thin_opaque_ = thin_solid_ && o.color.opaque();
     }
     void operator()(const op::SetLineStyle& o) {
         state_.line_style = o.style;
@@ -168,7 +174,18 @@ public:
     void operator()(const op::Line& o) {
         // Consecutive lines from the pen form a polyline: the pattern runs on across them.
         const Point ends[2] = {device_pen_, device(o.to)};
-        sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+        // A sink with a path of its own for opaque solid 1-pixel lines gets them there, the
+        // stroke tested once per change of it rather than per line (W2: 3 instructions a line
+        // set against ~15).
+        if constexpr (requires { sink_.thin_line(ends[0], ends[1], stroke_, phase_); }) {
+            if (thin_opaque_) {
+                sink_.thin_line(ends[0], ends[1], stroke_, phase_);
+            } else {
+                sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+            }
+        } else {
+            sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+        }
         pen_ = o.to;
         device_pen_ = ends[1];
     }
@@ -278,7 +295,16 @@ public:
     }
 
 private:
-    Point device(Point world) const { return to_device_.apply(world); }
+    // The map's terms b y and d x are (signed) zeros for a scale and translation (every
+    // coordinate is finite), which add nothing but the sign of a zero result: the same pixels
+    // in half the arithmetic (W2: ~12 instructions a line).
+    Point device(Point world) const {
+        if (axis_aligned_) {
+            return {to_device_.a() * world.x + to_device_.c(),
+                    to_device_.e() * world.y + to_device_.f()};
+        }
+        return to_device_.apply(world);
+    }
 
     // The instructions of drawings made of lines (colour, move, line) are tested for first and
     // handled inline: a short line costs about as much as std::visit's indirect call of each.
@@ -338,6 +364,8 @@ private:
         stroke_ =
             raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
                            static_cast<int>(state_.line_width), state_.line_algorithm};
+        thin_solid_ = stroke_.mask == 0xFFFF && stroke_.width <= 1;
+        thin_opaque_ = raster::thin_opaque_solid(stroke_);
     }
 
     std::optional<raster::Paint> fill_paint() const {
@@ -474,13 +502,16 @@ private:
     WalkBuffers own_buffers_; // used unless the caller lends its own
     const SegmentView& view_;
     Transform2D to_device_;
+    bool axis_aligned_; // to_device_.b() and d() are zero
     Color background_;
     clip::ClipRect visible_;
     Sink& sink_;
     std::vector<Point>& points_;
     std::vector<Point>& curve_;
     AttributeState state_{};
-    raster::Stroke stroke_; // of state_, kept up to date by the attribute instructions
+    raster::Stroke stroke_;    // of state_, kept up to date by the attribute instructions
+    bool thin_solid_ = false;  // stroke_ is solid and 1 pixel wide
+    bool thin_opaque_ = false; // raster::thin_opaque_solid(stroke_)
     Point pen_{};
     Point device_pen_; // device(pen_)
     int phase_ = 0;
