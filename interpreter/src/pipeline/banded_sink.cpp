@@ -88,6 +88,8 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         x_end_ = lines_box.x1 + 1.0;
         y_begin_ = lines_box.y0;
         y_end_ = lines_box.y1 + 1.0;
+        begin_ = Pair{x_begin_, y_begin_};
+        end_ = Pair{x_end_, y_end_};
         thin_lines_fit_ = true;
         if (how_.banding == Banding::Always || how_.probe == 0) {
             start_thin_lines();
@@ -175,6 +177,10 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
     using band_command::ThinLine;
     std::uint32_t* const bottom = frame_.row(frame_.height - 1); // device row 0
     const std::ptrdiff_t stride = frame_.stride;
+    // In locals: the pixel stores (std::uint32_t) may alias int members, which would be
+    // loaded again after every line.
+    const int lowest = y0 - how_.band_rows;
+    const raster::WideBox rows{clip_.x0, y0, clip_.x1, y1};
     for (const ThinLine& line : lines) {
         const std::uint32_t argb = line.argb_dda | 0xFF000000u;
         const LineAlgorithm algorithm =
@@ -191,7 +197,7 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
         // overwritten as it should be (by the clear, by the line itself or by what follows).
         // One that reaches further is clipped like the others: drawn whole it would be drawn
         // again in every band it crosses, twice its pixels in all.
-        if ((high <= y1) & (low >= y0 - how_.band_rows)) {
+        if ((high <= y1) & (low >= lowest)) {
             raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), dy, algorithm,
                                        argb);
             continue;
@@ -199,8 +205,7 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
         // Into the bands above, which are drawn, or across more than the band below: the
         // steps of the line's walk inside this band's rows (its columns are inside the clip box).
         const raster::LineWalk walk = raster::line_walk(x, y, x + line.dx(), end_y, algorithm);
-        const raster::StepRange range =
-            raster::steps_inside(walk, raster::WideBox{clip_.x0, y0, clip_.x1, y1});
+        const raster::StepRange range = raster::steps_inside(walk, rows);
         raster::walk_line(walk, range, [&](std::int64_t px, std::int64_t py, std::int64_t) {
             bottom[px - py * stride] = argb;
         });

@@ -27,6 +27,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -104,9 +105,8 @@ public:
     SegmentWalker& operator=(const SegmentWalker&) = delete;
 
     void walk() {
-        for (const Instruction& instruction : view_.instructions) {
-            step(instruction);
-        }
+        walk_instructions(view_.instructions.data(),
+                          view_.instructions.data() + view_.instructions.size());
     }
 
     // Instructions [first, last) only (clamped to the segment), from the playback state
@@ -117,9 +117,7 @@ public:
             return;
         }
         // By pointers, as walk() does: an index would reload the view's data after every store.
-        for (const Instruction& instruction : view_.instructions.subspan(first, last - first)) {
-            step(instruction);
-        }
+        walk_instructions(view_.instructions.data() + first, view_.instructions.data() + last);
     }
     void resume(const PlaybackState& playback) {
         state_ = playback.attributes;
@@ -134,7 +132,7 @@ public:
     const AttributeState& state() const { return state_; }
 
     // ---- attributes -----------------------------------------------------------------------
-    void operator()(const op::SetColor& o) {
+    [[gnu::always_inline]] void operator()(const op::SetColor& o) {
         state_.color = o.color;
         stroke_.color = o.color;
         thin_opaque_ = thin_solid_ && o.color.opaque();
@@ -166,12 +164,12 @@ public:
     }
 
     // ---- primitives -----------------------------------------------------------------------
-    void operator()(const op::Move& o) {
+    [[gnu::always_inline]] void operator()(const op::Move& o) {
         pen_ = o.to;
         device_pen_ = device(o.to);
         phase_ = 0;
     }
-    void operator()(const op::Line& o) {
+    [[gnu::always_inline]] void operator()(const op::Line& o) {
         // Consecutive lines from the pen form a polyline: the pattern runs on across them.
         const Point ends[2] = {device_pen_, device(o.to)};
         // A sink with a path of its own for opaque solid 1-pixel lines gets them there, the
@@ -306,6 +304,34 @@ private:
         return to_device_.apply(world);
     }
 
+    // A line drawn by its three instructions (colour, move, line) is recognised in one test:
+    // W2's walk then takes one predictable branch a line where it took one an instruction.
+    void walk_instructions(const Instruction* p, const Instruction* const end) {
+        constexpr std::size_t color_index = variant_index<op::SetColor>();
+        constexpr std::size_t move_index = variant_index<op::Move>();
+        constexpr std::size_t line_index = variant_index<op::Line>();
+        while (p != end) {
+            if (end - p >= 3 && ((p[0].index() == color_index) & (p[1].index() == move_index) &
+                                 (p[2].index() == line_index))) {
+                (*this)(*std::get_if<op::SetColor>(p));
+                (*this)(*std::get_if<op::Move>(p + 1));
+                (*this)(*std::get_if<op::Line>(p + 2));
+                p += 3;
+                continue;
+            }
+            step(*p);
+            ++p;
+        }
+    }
+    template <class Op, std::size_t index = 0>
+    static constexpr std::size_t variant_index() {
+        if constexpr (std::is_same_v<std::variant_alternative_t<index, Instruction>, Op>) {
+            return index;
+        } else {
+            return variant_index<Op, index + 1>();
+        }
+    }
+
     // The instructions of drawings made of lines (colour, move, line) are tested for first and
     // handled inline: a short line costs about as much as std::visit's indirect call of each.
     void step(const Instruction& instruction) {
@@ -325,8 +351,10 @@ private:
         const std::size_t count = values.size() / 2;
         points_.resize(count);
         Point* out = points_.data();
+        // The full map (g++ vectorises this loop; with the short form chosen per point or per
+        // polyline W6 took 14-67 instructions a star more).
         for (std::size_t i = 0; i < count; ++i) {
-            out[i] = device({values[2 * i], values[2 * i + 1]});
+            out[i] = to_device_.apply({values[2 * i], values[2 * i + 1]});
         }
         return points_;
     }
