@@ -79,8 +79,9 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         direct_ = true;
         return;
     }
-    // ThinLine's 16-bit fields hold any pixel and offset of a frame of at most 2^15 pixels a
-    // side (frames are at most 16384); the clip box is kept inside the rows drawn.
+    // ThinLine's fields (x in 15 bits, y and the offsets in 16) hold any pixel and offset of a
+    // frame of at most 2^15 pixels a side (frames are at most 16384); the clip box is kept inside
+    // the rows drawn.
     const raster::DeviceBox lines_box =
         intersect(clip_, raster::DeviceBox{0, first_row_, frame_.width - 1, last_row_});
     if (frame_.width <= 32768 && frame_.height <= 32768 && !lines_box.empty()) {
@@ -88,8 +89,10 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         x_end_ = lines_box.x1 + 1.0;
         y_begin_ = lines_box.y0;
         y_end_ = lines_box.y1 + 1.0;
-        begin_ = Pair{x_begin_, y_begin_};
-        end_ = Pair{x_end_, y_end_};
+#if defined(__SSE2__)
+        begin_ = _mm_set_pd(y_begin_, x_begin_);
+        end_ = _mm_set_pd(y_end_, x_end_);
+#endif
         thin_lines_fit_ = true;
         if (how_.banding == Banding::Always || how_.probe == 0) {
             start_thin_lines();
@@ -182,9 +185,8 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
     const int lowest = y0 - how_.band_rows;
     const raster::WideBox rows{clip_.x0, y0, clip_.x1, y1};
     for (const ThinLine& line : lines) {
-        const std::uint32_t argb = line.argb_dda | 0xFF000000u;
-        const LineAlgorithm algorithm =
-            line.argb_dda & ThinLine::dda ? LineAlgorithm::Dda : LineAlgorithm::Bresenham;
+        const std::uint32_t argb = line.argb;
+        const LineAlgorithm algorithm = line.algorithm();
         const int x = line.x();
         const int y = line.y();
         const int dy = line.dy();

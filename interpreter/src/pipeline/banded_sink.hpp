@@ -23,6 +23,10 @@
 #include <variant>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace df::pipeline {
 
 namespace band_command {
@@ -78,17 +82,19 @@ struct Text {
 };
 
 // An opaque solid 1-pixel line whose end pixels lie in the clip box, recorded by itself (not as
-// a BandCommand) in the lists of lines of the bands it meets: its first pixel, the offset to
-// its last, and its colour, whose alpha byte (0xFF for every such line) holds the algorithm.
+// a BandCommand) in the lists of lines of the bands it meets: its first pixel and its algorithm,
+// the offset to its last pixel, and its colour as it is (the line is opaque).
 // 12 bytes: W2's 100,000 short lines record in 1.2 MB.
 struct ThinLine {
-    std::uint32_t xy;       // x | y << 16
-    std::uint32_t offset;   // (dx | dy << 16) as 16-bit two's complements
-    std::uint32_t argb_dda; // the colour's low 24 bits; bit 24: DDA (else Bresenham)
+    std::uint32_t xy;     // x | algorithm << 15 | y << 16 (x < 2^15; 1: DDA, 0: Bresenham)
+    std::uint32_t offset; // (dx | dy << 16) as 16-bit two's complements
+    std::uint32_t argb;
 
-    static constexpr std::uint32_t dda = 1u << 24;
-    int x() const { return static_cast<int>(xy & 0xFFFFu); }
+    static_assert(static_cast<int>(LineAlgorithm::Bresenham) == 0 &&
+                  static_cast<int>(LineAlgorithm::Dda) == 1);
+    int x() const { return static_cast<int>(xy & 0x7FFFu); }
     int y() const { return static_cast<int>(xy >> 16); }
+    LineAlgorithm algorithm() const { return static_cast<LineAlgorithm>((xy >> 15) & 1u); }
     int dx() const { return static_cast<std::int16_t>(offset & 0xFFFFu); }
     int dy() const { return static_cast<std::int16_t>(offset >> 16); }
 };
@@ -183,14 +189,19 @@ private:
     static constexpr std::int64_t short_line_steps = 32;
 
     // Whether a and b name pixels of the clip box (false for NaN; inside a box of non-negative
-    // pixels floor is truncation). Without branches: 4 compares of coordinate pairs (GCC's
-    // vector extension; W2: 11 instructions a line fewer than 8 scalar compares).
-    using Pair = double __attribute__((vector_size(16)));
+    // pixels floor is truncation). Without branches: with SSE2, 4 compares of coordinate pairs
+    // (W2: 16 instructions a line fewer than 8 scalar compares), else the 8 compares.
     bool inside(Point a, Point b) const {
-        const Pair pa{a.x, a.y};
-        const Pair pb{b.x, b.y};
-        const auto in = (pa >= begin_) & (pa < end_) & (pb >= begin_) & (pb < end_);
-        return (in[0] & in[1]) != 0;
+#if defined(__SSE2__)
+        const __m128d pa = _mm_set_pd(a.y, a.x);
+        const __m128d pb = _mm_set_pd(b.y, b.x);
+        const __m128d in = _mm_and_pd(_mm_and_pd(_mm_cmple_pd(begin_, pa), _mm_cmplt_pd(pa, end_)),
+                                      _mm_and_pd(_mm_cmple_pd(begin_, pb), _mm_cmplt_pd(pb, end_)));
+        return _mm_movemask_pd(in) == 3;
+#else
+        return (a.x >= x_begin_) & (a.x < x_end_) & (a.y >= y_begin_) & (a.y < y_end_) &
+               (b.x >= x_begin_) & (b.x < x_end_) & (b.y >= y_begin_) & (b.y < y_end_);
+#endif
     }
     [[gnu::always_inline]] void record_thin_line(Point a, Point b, const raster::Stroke& stroke,
                                                  int& phase) {
@@ -211,10 +222,10 @@ private:
         const std::size_t first = band_of_row_[static_cast<std::size_t>(y0 + (dy & y_sign))];
         const std::size_t last = band_of_row_[static_cast<std::size_t>(y1 - (dy & y_sign))];
         const band_command::ThinLine line{
-            static_cast<std::uint32_t>(x0) | static_cast<std::uint32_t>(y0) << 16,
+            static_cast<std::uint32_t>(x0) | static_cast<std::uint32_t>(stroke.algorithm) << 15 |
+                static_cast<std::uint32_t>(y0) << 16,
             (static_cast<std::uint32_t>(dx) & 0xFFFFu) | static_cast<std::uint32_t>(dy) << 16,
-            (stroke.color.argb & 0xFFFFFFu) |
-                (stroke.algorithm == LineAlgorithm::Dda ? band_command::ThinLine::dda : 0u)};
+            stroke.color.argb};
         if (first != last) [[unlikely]] {
             append_across(first, last, line); // W2: 9 % of the lines
             return;
@@ -291,8 +302,10 @@ private:
     double x_end_ = 0.0;
     double y_begin_ = 0.0;
     double y_end_ = 0.0;
-    Pair begin_{0.0, 0.0};    // {x_begin_, y_begin_}
-    Pair end_{0.0, 0.0};      // {x_end_, y_end_}
+#if defined(__SSE2__)
+    __m128d begin_ = _mm_setzero_pd(); // {x_begin_, y_begin_}
+    __m128d end_ = _mm_setzero_pd();   // {x_end_, y_end_}
+#endif
     std::size_t probed_ = 0;  // commands seen by the probe so far
     double probe_work_ = 0.0; // their estimated pixels
 };
