@@ -306,7 +306,15 @@ private:
 
     // A line drawn by its three instructions (colour, move, line) is recognised in one test:
     // W2's walk then takes one predictable branch a line where it took one an instruction.
+    // Only for a sink that records such lines (BandedSink): for the others the test and the
+    // out-of-line loop cost more than they save (W6: 44 instructions a star).
     void walk_instructions(const Instruction* p, const Instruction* const end) {
+        if constexpr (!requires(Point a, int phase) { sink_.thin_line(a, a, stroke_, phase); }) {
+            for (; p != end; ++p) {
+                step(*p);
+            }
+            return;
+        }
         constexpr std::size_t color_index = variant_index<op::SetColor>();
         constexpr std::size_t move_index = variant_index<op::Move>();
         constexpr std::size_t line_index = variant_index<op::Line>();
