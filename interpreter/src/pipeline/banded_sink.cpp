@@ -79,8 +79,9 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         direct_ = true;
         return;
     }
-    // ThinLine's 16-bit fields hold any pixel and offset of a frame of at most 2^15 pixels a
-    // side (frames are at most 16384); the clip box is kept inside the rows drawn.
+    // ThinLine's fields (x in 15 bits, y and the offsets in 16) hold any pixel and offset of a
+    // frame of at most 2^15 pixels a side (frames are at most 16384); the clip box is kept inside
+    // the rows drawn.
     const raster::DeviceBox lines_box =
         intersect(clip_, raster::DeviceBox{0, first_row_, frame_.width - 1, last_row_});
     if (frame_.width <= 32768 && frame_.height <= 32768 && !lines_box.empty()) {
@@ -88,6 +89,10 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
         x_end_ = lines_box.x1 + 1.0;
         y_begin_ = lines_box.y0;
         y_end_ = lines_box.y1 + 1.0;
+#if defined(__SSE2__)
+        begin_ = _mm_set_pd(y_begin_, x_begin_);
+        end_ = _mm_set_pd(y_end_, x_end_);
+#endif
         thin_lines_fit_ = true;
         if (how_.banding == Banding::Always || how_.probe == 0) {
             start_thin_lines();
@@ -175,28 +180,34 @@ void BandedSink::draw_thin_lines(std::span<const band_command::ThinLine> lines, 
     using band_command::ThinLine;
     std::uint32_t* const bottom = frame_.row(frame_.height - 1); // device row 0
     const std::ptrdiff_t stride = frame_.stride;
+    // In locals: the pixel stores (std::uint32_t) may alias int members, which would be
+    // loaded again after every line.
+    const int lowest = y0 - how_.band_rows;
+    const raster::WideBox rows{clip_.x0, y0, clip_.x1, y1};
     for (const ThinLine& line : lines) {
-        const std::uint32_t argb = line.argb_dda | 0xFF000000u;
-        const LineAlgorithm algorithm =
-            line.argb_dda & ThinLine::dda ? LineAlgorithm::Dda : LineAlgorithm::Bresenham;
+        const std::uint32_t argb = line.argb;
+        const LineAlgorithm algorithm = line.algorithm();
         const int x = line.x();
         const int y = line.y();
-        const int end_y = y + line.dy();
+        const int dy = line.dy();
+        const int end_y = y + dy;
+        const int down = dy & (dy >> 31); // dy when negative (masks, as in record_thin_line)
+        const int low = y + down;
+        const int high = end_y - down;
         // A line that goes on into the band below is drawn whole: that band is drawn after
         // this one, and draws this line again in its order, so what it wrote there is
         // overwritten as it should be (by the clear, by the line itself or by what follows).
         // One that reaches further is clipped like the others: drawn whole it would be drawn
         // again in every band it crosses, twice its pixels in all.
-        if (std::max(y, end_y) <= y1 && std::min(y, end_y) >= y0 - how_.band_rows) {
-            raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), line.dy(),
-                                       algorithm, argb);
+        if ((high <= y1) & (low >= lowest)) {
+            raster::opaque_walk_memory(bottom - y * stride + x, stride, line.dx(), dy, algorithm,
+                                       argb);
             continue;
         }
         // Into the bands above, which are drawn, or across more than the band below: the
         // steps of the line's walk inside this band's rows (its columns are inside the clip box).
         const raster::LineWalk walk = raster::line_walk(x, y, x + line.dx(), end_y, algorithm);
-        const raster::StepRange range =
-            raster::steps_inside(walk, raster::WideBox{clip_.x0, y0, clip_.x1, y1});
+        const raster::StepRange range = raster::steps_inside(walk, rows);
         raster::walk_line(walk, range, [&](std::int64_t px, std::int64_t py, std::int64_t) {
             bottom[px - py * stride] = argb;
         });

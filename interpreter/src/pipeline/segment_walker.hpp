@@ -27,6 +27,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -72,6 +73,9 @@ inline constexpr double max_curve_extent = 268435456.0; // 2^28 px
 //   text(Point anchor, std::string_view, int scale, TextDirection, Color)
 //   flood(Point seed, const raster::Paint&) ; boundary(Point seed, Color border, const Paint&)
 //   pick_id(std::int32_t)   // the pick id of the primitives that follow
+//   thin_line(Point a, Point b, const raster::Stroke&, int& phase)
+//            // optional: polyline({a, b}, Open, stroke, phase) for a stroke that is
+//            // raster::thin_opaque_solid
 enum class Filled : std::uint8_t { No, Yes };
 
 // Scratch space for device points, kept by a caller that walks many segments so that a walk
@@ -91,17 +95,18 @@ public:
         : SegmentWalker(view, to_device, background, visible, sink, own_buffers_) {}
     SegmentWalker(const SegmentView& view, const Transform2D& to_device, Color background,
                   const clip::ClipRect& visible, Sink& sink, WalkBuffers& buffers)
-        : view_(view), to_device_(to_device), background_(background), visible_(visible),
-          sink_(sink), points_(buffers.points), curve_(buffers.curve), device_pen_(device(pen_)) {
+        : view_(view), to_device_(to_device),
+          axis_aligned_(to_device.b() == 0.0 && to_device.d() == 0.0), background_(background),
+          visible_(visible), sink_(sink), points_(buffers.points), curve_(buffers.curve),
+          device_pen_(device(pen_)) {
         update_stroke();
     }
     SegmentWalker(const SegmentWalker&) = delete;
     SegmentWalker& operator=(const SegmentWalker&) = delete;
 
     void walk() {
-        for (const Instruction& instruction : view_.instructions) {
-            step(instruction);
-        }
+        walk_instructions(view_.instructions.data(),
+                          view_.instructions.data() + view_.instructions.size());
     }
 
     // Instructions [first, last) only (clamped to the segment), from the playback state
@@ -112,9 +117,7 @@ public:
             return;
         }
         // By pointers, as walk() does: an index would reload the view's data after every store.
-        for (const Instruction& instruction : view_.instructions.subspan(first, last - first)) {
-            step(instruction);
-        }
+        walk_instructions(view_.instructions.data() + first, view_.instructions.data() + last);
     }
     void resume(const PlaybackState& playback) {
         state_ = playback.attributes;
@@ -129,9 +132,10 @@ public:
     const AttributeState& state() const { return state_; }
 
     // ---- attributes -----------------------------------------------------------------------
-    void operator()(const op::SetColor& o) {
+    [[gnu::always_inline]] void operator()(const op::SetColor& o) {
         state_.color = o.color;
         stroke_.color = o.color;
+        thin_opaque_ = thin_solid_ && o.color.opaque();
     }
     void operator()(const op::SetLineStyle& o) {
         state_.line_style = o.style;
@@ -160,15 +164,26 @@ public:
     }
 
     // ---- primitives -----------------------------------------------------------------------
-    void operator()(const op::Move& o) {
+    [[gnu::always_inline]] void operator()(const op::Move& o) {
         pen_ = o.to;
         device_pen_ = device(o.to);
         phase_ = 0;
     }
-    void operator()(const op::Line& o) {
+    [[gnu::always_inline]] void operator()(const op::Line& o) {
         // Consecutive lines from the pen form a polyline: the pattern runs on across them.
         const Point ends[2] = {device_pen_, device(o.to)};
-        sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+        // A sink with a path of its own for opaque solid 1-pixel lines gets them there, the
+        // stroke tested once per change of it rather than per line (W2: 3 instructions a line
+        // set against ~15).
+        if constexpr (requires { sink_.thin_line(ends[0], ends[1], stroke_, phase_); }) {
+            if (thin_opaque_) {
+                sink_.thin_line(ends[0], ends[1], stroke_, phase_);
+            } else {
+                sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+            }
+        } else {
+            sink_.polyline(ends, raster::PolylineClosure::Open, stroke_, phase_);
+        }
         pen_ = o.to;
         device_pen_ = ends[1];
     }
@@ -278,7 +293,52 @@ public:
     }
 
 private:
-    Point device(Point world) const { return to_device_.apply(world); }
+    // The map's terms b y and d x are (signed) zeros for a scale and translation (every
+    // coordinate is finite), which add nothing but the sign of a zero result: the same pixels
+    // in half the arithmetic (W2: ~12 instructions a line).
+    Point device(Point world) const {
+        if (axis_aligned_) {
+            return {to_device_.a() * world.x + to_device_.c(),
+                    to_device_.e() * world.y + to_device_.f()};
+        }
+        return to_device_.apply(world);
+    }
+
+    // A line drawn by its three instructions (colour, move, line) is recognised in one test:
+    // W2's walk then takes one predictable branch a line where it took one an instruction.
+    // Only for a sink that records such lines (BandedSink): for the others the test and the
+    // out-of-line loop cost more than they save (W6: 44 instructions a star).
+    void walk_instructions(const Instruction* p, const Instruction* const end) {
+        if constexpr (!requires(Point a, int phase) { sink_.thin_line(a, a, stroke_, phase); }) {
+            for (; p != end; ++p) {
+                step(*p);
+            }
+            return;
+        }
+        constexpr std::size_t color_index = variant_index<op::SetColor>();
+        constexpr std::size_t move_index = variant_index<op::Move>();
+        constexpr std::size_t line_index = variant_index<op::Line>();
+        while (p != end) {
+            if (end - p >= 3 && ((p[0].index() == color_index) & (p[1].index() == move_index) &
+                                 (p[2].index() == line_index))) {
+                (*this)(*std::get_if<op::SetColor>(p));
+                (*this)(*std::get_if<op::Move>(p + 1));
+                (*this)(*std::get_if<op::Line>(p + 2));
+                p += 3;
+                continue;
+            }
+            step(*p);
+            ++p;
+        }
+    }
+    template <class Op, std::size_t index = 0>
+    static constexpr std::size_t variant_index() {
+        if constexpr (std::is_same_v<std::variant_alternative_t<index, Instruction>, Op>) {
+            return index;
+        } else {
+            return variant_index<Op, index + 1>();
+        }
+    }
 
     // The instructions of drawings made of lines (colour, move, line) are tested for first and
     // handled inline: a short line costs about as much as std::visit's indirect call of each.
@@ -299,8 +359,10 @@ private:
         const std::size_t count = values.size() / 2;
         points_.resize(count);
         Point* out = points_.data();
+        // The full map (g++ vectorises this loop; with the short form chosen per point or per
+        // polyline W6 took 14-67 instructions a star more).
         for (std::size_t i = 0; i < count; ++i) {
-            out[i] = device({values[2 * i], values[2 * i + 1]});
+            out[i] = to_device_.apply({values[2 * i], values[2 * i + 1]});
         }
         return points_;
     }
@@ -338,6 +400,8 @@ private:
         stroke_ =
             raster::Stroke{state_.color, line_style_mask(state_.line_style, state_.line_pattern),
                            static_cast<int>(state_.line_width), state_.line_algorithm};
+        thin_solid_ = stroke_.mask == 0xFFFF && stroke_.width <= 1;
+        thin_opaque_ = raster::thin_opaque_solid(stroke_);
     }
 
     std::optional<raster::Paint> fill_paint() const {
@@ -474,13 +538,16 @@ private:
     WalkBuffers own_buffers_; // used unless the caller lends its own
     const SegmentView& view_;
     Transform2D to_device_;
+    bool axis_aligned_; // to_device_.b() and d() are zero
     Color background_;
     clip::ClipRect visible_;
     Sink& sink_;
     std::vector<Point>& points_;
     std::vector<Point>& curve_;
     AttributeState state_{};
-    raster::Stroke stroke_; // of state_, kept up to date by the attribute instructions
+    raster::Stroke stroke_;    // of state_, kept up to date by the attribute instructions
+    bool thin_solid_ = false;  // stroke_ is solid and 1 pixel wide
+    bool thin_opaque_ = false; // raster::thin_opaque_solid(stroke_)
     Point pen_{};
     Point device_pen_; // device(pen_)
     int phase_ = 0;
