@@ -245,18 +245,83 @@ TEST_CASE("The fixed-point walk of opaque lines is the Bresenham and DDA walk, s
     }
 }
 
+namespace {
+
+// Whether opaque_walk_memory over (dx, dy) writes exactly the walker's pixels: every one of
+// them, and no other pixel of a buffer that holds the line's box with a margin of `margin`
+// pixels on every side (a walk that ran one step too far, or wrote a pixel twice and missed
+// one, shows here).
+bool walks_exactly_like_the_walker(int dx, int dy, int margin, LineAlgorithm algorithm) {
+    const int width = std::abs(dx) + 1 + 2 * margin;
+    const int height = std::abs(dy) + 1 + 2 * margin;
+    std::vector<std::uint32_t> buffer(
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+    const int x0 = margin + (dx < 0 ? -dx : 0);
+    const int y0 = margin + (dy < 0 ? -dy : 0);
+    constexpr std::uint32_t value = 0xFF00FF00u;
+    if (!walks_like_the_walker(buffer, width, height, x0, y0, dx, dy, algorithm, value)) {
+        return false;
+    }
+    const auto written = std::count(buffer.begin(), buffer.end(), value);
+    return written == std::max(std::abs(dx), std::abs(dy)) + 1;
+}
+
+} // namespace
+
+TEST_CASE("The fixed-point walk writes the walker's pixels and no other, up to 64 steps") {
+    for (const auto algorithm : {LineAlgorithm::Bresenham, LineAlgorithm::Dda}) {
+        for (int dy = -64; dy <= 64; ++dy) {
+            for (int dx = -64; dx <= 64; ++dx) {
+                CAPTURE(dx, dy, algorithm == LineAlgorithm::Dda);
+                REQUIRE(walks_exactly_like_the_walker(dx, dy, 2, algorithm));
+            }
+        }
+    }
+}
+
+TEST_CASE("The fixed-point walk writes the walker's pixels and no other, long lines") {
+    // Random lines up to the largest frame, and the lines on both sides of 2^14 steps, where
+    // the 44-bit walk hands over to the 64-bit one, in the eight octants.
+    const std::uint64_t seed = 20261213;
+    SplitMix64 random{seed};
+    for (int i = 0; i < 40; ++i) {
+        const int steps = random.range(256, df::max_frame_dimension - 1);
+        const int rise = random.range(0, std::min(steps, 2'000'000 / (steps + 1)));
+        const int major = random.range(0, 1) ? steps : -steps;
+        const int minor = random.range(0, 1) ? rise : -rise;
+        const bool x_major = random.range(0, 1) == 1;
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        CAPTURE(seed, i, steps, rise, major, minor, x_major, algorithm == LineAlgorithm::Dda);
+        REQUIRE(walks_exactly_like_the_walker(x_major ? major : minor, x_major ? minor : major, 1,
+                                              algorithm));
+    }
+    for (int steps = (1 << 14) - 1; steps <= (1 << 14) + 1; ++steps) {
+        for (int octant = 0; octant < 8; ++octant) {
+            const int rise = random.range(0, 40);
+            const int major = octant & 1 ? -steps : steps;
+            const int minor = octant & 2 ? -rise : rise;
+            const auto algorithm = octant & 4 ? LineAlgorithm::Dda : LineAlgorithm::Bresenham;
+            CAPTURE(seed, steps, rise, octant);
+            REQUIRE(walks_exactly_like_the_walker(major, minor, 1, algorithm));
+            REQUIRE(walks_exactly_like_the_walker(minor, major, 1, algorithm));
+        }
+    }
+}
+
 TEST_CASE("The tables of step reciprocals hold the divisions they replace") {
     for (std::uint64_t steps = 1; steps < df::raster::step_reciprocal_table_size; ++steps) {
         CAPTURE(steps);
         REQUIRE(df::raster::step_reciprocals[steps].unit == ~std::uint64_t{0} / steps + 1);
         REQUIRE(df::raster::step_reciprocals[steps].half_over_steps ==
                 (std::uint64_t{1} << 63) / steps);
-        // The 32-bit ones of short walks: ceil(2^32 / steps) and floor(2^31 / steps).
+        // The 44-bit ones of walks inside a frame: ceil(2^44 / steps) and floor(2^43 / steps).
         const std::uint64_t unit = df::raster::short_step_reciprocals[steps].unit;
-        REQUIRE(unit * steps >= (std::uint64_t{1} << 32));
-        REQUIRE((unit - 1) * steps < (std::uint64_t{1} << 32));
+        REQUIRE(unit * steps >= (std::uint64_t{1} << 44));
+        REQUIRE((unit - 1) * steps < (std::uint64_t{1} << 44));
         REQUIRE(df::raster::short_step_reciprocals[steps].half_over_steps ==
-                (std::uint64_t{1} << 31) / steps);
+                (std::uint64_t{1} << 43) / steps);
+        REQUIRE(df::raster::short_step_reciprocals[steps].unit ==
+                df::raster::fine_step_reciprocal(steps).unit);
     }
 }
 

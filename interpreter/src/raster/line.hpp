@@ -287,21 +287,31 @@ inline constexpr auto step_reciprocals = [] {
     return table;
 }();
 
-// The 32-bit step of a walk of 1 … 255 steps: unit = ceil(2^32 / steps) and floor(2^31 /
-// steps). With F = rise·unit and A = 2^31 (or 2^31 - floor(2^31/steps)) the value
-// floor((k·F + A) / 2^32) is the minor offset of step k: every term is rounded up by less than
-// k·rise / 2^32 < steps^2 / 2^32 < 2^-16, below 1 / (2·steps) > 2^-9, the distance of any
-// true value from the next integer (the argument of opaque_walk_memory, with room to spare).
+// The 44-bit step of a walk of fewer than 2^14 steps (every line inside a frame):
+// unit = ceil(2^44 / steps) and floor(2^43 / steps). With F = rise·unit and
+// A = 2^43 (or 2^43 - floor(2^43 / steps)) the value floor((k·F + A) / 2^44) is the minor
+// offset of step k: A is rounded up by less than one unit of 2^-44 and k·F by less than
+// k·rise units, so the error is below (1 + steps·rise) / 2^44 < 2^28 / 2^44 = 2^-16, less
+// than 1 / (2·steps) > 2^-15, the distance of any true value from the next integer (the
+// argument of opaque_walk_memory). The offset (< 2^14) sits above the fraction in the same
+// register, and k·F + A < 2^58 never overflows. Looked up below 256 steps, divided above.
+inline constexpr int fine_fraction_bits = 44;
+inline constexpr std::uint64_t fine_walk_limit = std::uint64_t{1} << 14; // steps below this
+
 struct ShortStepReciprocal {
     std::uint64_t unit = 0;
     std::uint64_t half_over_steps = 0;
 };
 
+constexpr ShortStepReciprocal fine_step_reciprocal(std::uint64_t steps) {
+    return {((std::uint64_t{1} << fine_fraction_bits) + steps - 1) / steps,
+            (std::uint64_t{1} << (fine_fraction_bits - 1)) / steps};
+}
+
 inline constexpr auto short_step_reciprocals = [] {
     std::array<ShortStepReciprocal, step_reciprocal_table_size> table{};
     for (std::uint64_t steps = 1; steps < table.size(); ++steps) {
-        table[steps] = {((std::uint64_t{1} << 32) + steps - 1) / steps,
-                        (std::uint64_t{1} << 31) / steps};
+        table[steps] = fine_step_reciprocal(steps);
     }
     return table;
 }();
@@ -318,8 +328,10 @@ inline constexpr auto short_step_reciprocals = [] {
 // keeps the loop-carried chain at one addition a pixel, where the decision variable's
 // compare-and-correct needs four. A diagonal (rise = steps) takes F = A = 2^64 - 1: acc falls
 // by one a step from 2^64 - 1, so every one of its fewer than 2^20 steps carries. A line of
-// fewer than 256 steps keeps a 32-bit fraction instead, below the offset in one register
-// (short_step_reciprocals): 6.5 instructions a pixel instead of 8.
+// fewer than 2^14 steps (any line inside a frame) keeps a 44-bit fraction instead, below the
+// offset in one register (fine_step_reciprocal): 6 instructions a pixel instead of 8.
+// The pair loops walk their position as an integer: after the last pair it is one or two
+// steps past the end, where a pointer could lie outside the buffer.
 //
 // The orientation of a random line is unpredictable, so the set-up selects by masks (sign
 // masks, and x_major all ones when |dx| >= |dy|) instead of by branches: a mispredicted
@@ -360,24 +372,33 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
         (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
     std::uint32_t* const end = p + dx - dy * stride;
-    if (unsigned_steps < step_reciprocal_table_size) {
-        // A short line: the fraction in 32 bits (exact, see short_step_reciprocals) below the
-        // minor offset itself, which the carries build up in the upper half. Its pixel is
+    const std::uintptr_t major_bytes =
+        static_cast<std::uintptr_t>(major_delta) * sizeof(std::uint32_t);
+    const auto at = [](std::uintptr_t position) {
+        return reinterpret_cast<std::uint32_t*>(position);
+    };
+    if (unsigned_steps < fine_walk_limit) {
+        // The fraction in 44 bits (exact, see fine_step_reciprocal) below the minor offset
+        // itself, which the carries build up in the upper bits. The pixel of step k is
         // q[offset · minor_delta] with q the major position: no carry to test, and a diagonal
-        // (a step of 2^32 + e) needs no case of its own.
-        const ShortStepReciprocal reciprocal = short_step_reciprocals[unsigned_steps];
+        // (a step of 2^44 + e) needs no case of its own.
+        const ShortStepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
+                                                   ? short_step_reciprocals[unsigned_steps]
+                                                   : fine_step_reciprocal(unsigned_steps);
         const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
-        std::uint64_t state = (std::uint64_t{1} << 31) - (reciprocal.half_over_steps & toward);
-        std::uint32_t* q = p;
-        const auto pixel = [&] {
-            q[static_cast<std::ptrdiff_t>(state >> 32) * minor_delta] = value;
+        std::uint64_t state =
+            (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
+        std::uintptr_t q = reinterpret_cast<std::uintptr_t>(p);
+        const auto offset = [&] {
+            const auto minor = static_cast<std::ptrdiff_t>(state >> fine_fraction_bits);
             state += step;
-            q += major_delta;
+            return minor * minor_delta;
         };
         // In pairs, then the end pixel, as below.
         for (auto pairs = (unsigned_steps + 1) / 2; pairs > 0; --pairs) {
-            pixel();
-            pixel();
+            at(q)[offset()] = value;
+            at(q + major_bytes)[offset()] = value;
+            q += 2 * major_bytes;
         }
         *end = value;
         return steps;
@@ -388,18 +409,21 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
     std::uint64_t acc =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
+    const std::uintptr_t minor_bytes =
+        static_cast<std::uintptr_t>(minor_delta) * sizeof(std::uint32_t);
+    std::uintptr_t position = reinterpret_cast<std::uintptr_t>(p);
     const auto advance = [&] {
         const std::uint64_t next = acc + step;
-        const std::ptrdiff_t carry = next < acc;
+        const std::uintptr_t carry = next < acc;
         acc = next;
-        p += major_delta + (minor_delta & -carry);
+        position += major_bytes + (minor_bytes & (std::uintptr_t{0} - carry));
     };
     // Pixels in pairs, then the end pixel (offset(steps) = rise), which an even count has just
     // written: no branch on the parity.
     for (auto pairs = static_cast<std::uint64_t>(steps + 1) / 2; pairs > 0; --pairs) {
-        *p = value;
+        *at(position) = value;
         advance();
-        *p = value;
+        *at(position) = value;
         advance();
     }
     *end = value;
