@@ -311,9 +311,6 @@ TEST_CASE("The fixed-point walk writes the walker's pixels and no other, long li
 TEST_CASE("The tables of step reciprocals hold the divisions they replace") {
     for (std::uint64_t steps = 1; steps < df::raster::step_reciprocal_table_size; ++steps) {
         CAPTURE(steps);
-        REQUIRE(df::raster::step_reciprocals[steps].unit == ~std::uint64_t{0} / steps + 1);
-        REQUIRE(df::raster::step_reciprocals[steps].half_over_steps ==
-                (std::uint64_t{1} << 63) / steps);
         // The 44-bit ones of walks inside a frame: ceil(2^44 / steps) and floor(2^43 / steps).
         const std::uint64_t unit = df::raster::short_step_reciprocals[steps].unit;
         REQUIRE(unit * steps >= (std::uint64_t{1} << 44));

@@ -202,10 +202,11 @@ void walk_pixels(const Canvas& canvas, const LineWalk& w, StepRange range, Pixel
 
 // Steps range.first … range.last of w (every pixel inside the clip box; steps < 2^20) in one
 // opaque colour: the fixed-point walk of opaque_walk_memory, started at range.first directly.
-// After k steps its accumulator is (k·F + A) mod 2^64 and the minor offset, the carries so far,
-// is the part above: floor((k·F + A) / 2^64), exact for every k (see opaque_walk_memory), so one
-// 64 x 64 -> 128-bit product gives the state at any step. A clipped line costs its visible
-// pixels, with no division for the start and no decision variable.
+// After k steps its accumulator is k·F + A (mod 2^64 in the 64-bit walk) and the minor offset,
+// the carries so far, is the part above the fraction, exact for every k (see
+// opaque_walk_memory), so one product (64 x 64 -> 128-bit in the 64-bit walk) gives the state
+// at any step. A clipped line costs its visible pixels, with no division for the start and no
+// decision variable.
 void opaque_walk_steps(const Canvas& canvas, const LineWalk& w, StepRange range,
                        std::uint32_t value) {
     assert(!range.empty() && w.steps < (std::int64_t{1} << 20));
@@ -220,22 +221,54 @@ void opaque_walk_steps(const Canvas& canvas, const LineWalk& w, StepRange range,
         return;
     }
     const auto steps = static_cast<std::uint64_t>(w.steps);
-    const StepReciprocal reciprocal =
-        steps < step_reciprocal_table_size ? step_reciprocals[steps] : step_reciprocal(steps);
+    const std::uint64_t toward = std::uint64_t{0} - (w.bias != w.steps); // the tie towards a
+    // Memory deltas of a major and a minor step (device y up, memory rows down).
+    const std::ptrdiff_t x_sign = x_major ? w.major_sign : w.minor_sign;
+    const std::ptrdiff_t y_sign = x_major ? w.minor_sign : w.major_sign;
+    const std::ptrdiff_t major_delta = x_major ? x_sign : -y_sign * stride;
+    const std::ptrdiff_t minor_delta = x_major ? -y_sign * stride : x_sign;
+    if (steps < fine_walk_limit) {
+        // The 44-bit walk of opaque_walk_memory; its state at step k, k·F + A < 2^58, is one
+        // 64-bit product away.
+        const ShortStepReciprocal reciprocal = steps < step_reciprocal_table_size
+                                                   ? short_step_reciprocals[steps]
+                                                   : fine_step_reciprocal(steps);
+        const std::uint64_t step = static_cast<std::uint64_t>(w.rise) * reciprocal.unit;
+        const std::uint64_t start =
+            (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
+        const auto pixel_at = [&](std::int64_t k, std::int64_t offset) {
+            const std::int64_t major = w.major_start + w.major_sign * k;
+            const std::int64_t minor = w.minor_start + w.minor_sign * offset;
+            const std::int64_t x = x_major ? major : minor;
+            const std::int64_t y = x_major ? minor : major;
+            return (x - y * stride) * static_cast<std::int64_t>(sizeof(std::uint32_t));
+        };
+        const std::uint64_t first = start + static_cast<std::uint64_t>(range.first) * step;
+        const std::uint64_t last = start + static_cast<std::uint64_t>(range.last) * step;
+        const auto last_offset = static_cast<std::int64_t>(last >> fine_fraction_bits);
+        assert(canvas.clip().contains(
+            static_cast<int>(x_major ? w.major_start + w.major_sign * range.last
+                                     : w.minor_start + w.minor_sign * last_offset),
+            static_cast<int>(x_major ? w.minor_start + w.minor_sign * last_offset
+                                     : w.major_start + w.major_sign * range.last)));
+        const auto base = reinterpret_cast<std::uintptr_t>(bottom);
+        // The major position of step range.first at minor offset 0, maybe outside the buffer.
+        const std::uintptr_t q = base + static_cast<std::uintptr_t>(pixel_at(range.first, 0));
+        std::uint32_t* const end = reinterpret_cast<std::uint32_t*>(
+            base + static_cast<std::uintptr_t>(pixel_at(range.last, last_offset)));
+        fine_walk_pixels(q, major_delta, minor_delta, first, step,
+                         static_cast<std::uint64_t>(range.last - range.first + 1), end, value);
+        return;
+    }
+    const StepReciprocal reciprocal = step_reciprocal(steps);
     const std::uint64_t diagonal = std::uint64_t{0} - (w.rise == w.steps);
     const std::uint64_t step = (static_cast<std::uint64_t>(w.rise) * reciprocal.unit) | diagonal;
-    const std::uint64_t toward = std::uint64_t{0} - (w.bias != w.steps); // the tie towards a
     const std::uint64_t start =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
     __extension__ using Unsigned128 = unsigned __int128;
     const auto state = [&](std::int64_t k) {
         return Unsigned128{static_cast<std::uint64_t>(k)} * step + start;
     };
-    // Memory deltas of a major and a minor step (device y up, memory rows down).
-    const std::ptrdiff_t x_sign = x_major ? w.major_sign : w.minor_sign;
-    const std::ptrdiff_t y_sign = x_major ? w.minor_sign : w.major_sign;
-    const std::ptrdiff_t major_delta = x_major ? x_sign : -y_sign * stride;
-    const std::ptrdiff_t minor_delta = x_major ? -y_sign * stride : x_sign;
     const auto address = [&](std::int64_t k, Unsigned128 at) {
         const auto offset = static_cast<std::int64_t>(at >> 64);
         const std::int64_t major = w.major_start + w.major_sign * k;
@@ -246,21 +279,24 @@ void opaque_walk_steps(const Canvas& canvas, const LineWalk& w, StepRange range,
         return bottom - y * stride + x;
     };
     const Unsigned128 first = state(range.first);
-    std::uint32_t* p = address(range.first, first);
+    // The position walks as an integer: after the last pair it is one or two steps past the end.
+    auto position = reinterpret_cast<std::uintptr_t>(address(range.first, first));
     std::uint32_t* const end = address(range.last, state(range.last));
+    const auto major_bytes = static_cast<std::uintptr_t>(major_delta) * sizeof(std::uint32_t);
+    const auto minor_bytes = static_cast<std::uintptr_t>(minor_delta) * sizeof(std::uint32_t);
     auto acc = static_cast<std::uint64_t>(first);
     const auto advance = [&] {
         const std::uint64_t next = acc + step;
-        const std::ptrdiff_t carry = next < acc;
+        const std::uintptr_t carry = next < acc;
         acc = next;
-        p += major_delta + (minor_delta & -carry);
+        position += major_bytes + (minor_bytes & (std::uintptr_t{0} - carry));
     };
     // As opaque_walk_memory: pairs, then the last pixel, which an even count has just written.
     for (auto pairs = static_cast<std::uint64_t>(range.last - range.first + 1) / 2; pairs > 0;
          --pairs) {
-        *p = value;
+        *reinterpret_cast<std::uint32_t*>(position) = value;
         advance();
-        *p = value;
+        *reinterpret_cast<std::uint32_t*>(position) = value;
         advance();
     }
     *end = value;

@@ -265,9 +265,8 @@ void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,
 // ---------------------------------------------------------------------------------------------
 // The fast path of solid 1-pixel opaque lines.
 
-// The fixed-point step of a walk of `steps` major steps: unit = ceil(2^64 / steps) (mod 2^64),
-// and floor(2^63 / steps), the start's correction for the tie rule. Looked up for short lines
-// (the two 64-bit divisions are most of a short line's set-up latency), divided for long ones.
+// The 64-bit step of a walk of `steps` major steps (2^14 or more): unit = ceil(2^64 / steps)
+// (mod 2^64), and floor(2^63 / steps), the start's correction for the tie rule.
 struct StepReciprocal {
     std::uint64_t unit = 0;
     std::uint64_t half_over_steps = 0;
@@ -277,15 +276,9 @@ constexpr StepReciprocal step_reciprocal(std::uint64_t steps) {
     return {~std::uint64_t{0} / steps + 1, (std::uint64_t{1} << 63) / steps};
 }
 
+// Shorter walks look their 44-bit step up below this many steps (the two 64-bit divisions are
+// most of a short line's set-up latency) and divide above it.
 inline constexpr std::size_t step_reciprocal_table_size = 256;
-
-inline constexpr auto step_reciprocals = [] {
-    std::array<StepReciprocal, step_reciprocal_table_size> table{};
-    for (std::size_t steps = 1; steps < table.size(); ++steps) {
-        table[steps] = step_reciprocal(steps);
-    }
-    return table;
-}();
 
 // The 44-bit step of a walk of fewer than 2^14 steps (every line inside a frame):
 // unit = ceil(2^44 / steps) and floor(2^43 / steps). With F = rise·unit and
@@ -315,6 +308,30 @@ inline constexpr auto short_step_reciprocals = [] {
     }
     return table;
 }();
+
+// The pixel loop of the 44-bit walk: `pixels` steps from the one whose state (k·F + A) is
+// `state`, q being the address (as an integer) of that step's major position at minor offset
+// 0, which may lie outside the buffer; then `end`, the last step's pixel, which an even count
+// has just written (no branch on the parity). q walks as an integer: after the last pair it
+// is one or two steps past the end.
+[[gnu::always_inline]] inline void fine_walk_pixels(std::uintptr_t q, std::ptrdiff_t major_delta,
+                                                    std::ptrdiff_t minor_delta, std::uint64_t state,
+                                                    std::uint64_t step, std::uint64_t pixels,
+                                                    std::uint32_t* end, std::uint32_t value) {
+    const auto major_bytes = static_cast<std::uintptr_t>(major_delta) * sizeof(std::uint32_t);
+    const auto minor_bytes = static_cast<std::uintptr_t>(minor_delta) * sizeof(std::uint32_t);
+    const auto offset = [&] {
+        const auto minor = static_cast<std::uintptr_t>(state >> fine_fraction_bits);
+        state += step;
+        return minor * minor_bytes;
+    };
+    for (auto pairs = pixels / 2; pairs > 0; --pairs) {
+        *reinterpret_cast<std::uint32_t*>(q + offset()) = value;
+        *reinterpret_cast<std::uint32_t*>(q + major_bytes + offset()) = value;
+        q += 2 * major_bytes;
+    }
+    *end = value;
+}
 
 // The walk of stroke_line from the pixel at p (memory; rows `stride` pixels apart, downwards)
 // over (dx, dy) device pixels (y up) in one opaque colour, every step, with line_walk's tie
@@ -372,35 +389,18 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
         (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const auto unsigned_steps = static_cast<std::uint64_t>(steps);
     std::uint32_t* const end = p + dx - dy * stride;
-    const std::uintptr_t major_bytes =
-        static_cast<std::uintptr_t>(major_delta) * sizeof(std::uint32_t);
-    const auto at = [](std::uintptr_t position) {
-        return reinterpret_cast<std::uint32_t*>(position);
-    };
     if (unsigned_steps < fine_walk_limit) {
         // The fraction in 44 bits (exact, see fine_step_reciprocal) below the minor offset
-        // itself, which the carries build up in the upper bits. The pixel of step k is
-        // q[offset · minor_delta] with q the major position: no carry to test, and a diagonal
-        // (a step of 2^44 + e) needs no case of its own.
+        // itself, which the carries build up in the upper bits: no carry to test, and a
+        // diagonal (a step of 2^44 + e) needs no case of its own.
         const ShortStepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
                                                    ? short_step_reciprocals[unsigned_steps]
                                                    : fine_step_reciprocal(unsigned_steps);
         const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
-        std::uint64_t state =
+        const std::uint64_t state =
             (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
-        std::uintptr_t q = reinterpret_cast<std::uintptr_t>(p);
-        const auto offset = [&] {
-            const auto minor = static_cast<std::ptrdiff_t>(state >> fine_fraction_bits);
-            state += step;
-            return minor * minor_delta;
-        };
-        // In pairs, then the end pixel, as below.
-        for (auto pairs = (unsigned_steps + 1) / 2; pairs > 0; --pairs) {
-            at(q)[offset()] = value;
-            at(q + major_bytes)[offset()] = value;
-            q += 2 * major_bytes;
-        }
-        *end = value;
+        fine_walk_pixels(reinterpret_cast<std::uintptr_t>(p), major_delta, minor_delta, state, step,
+                         unsigned_steps + 1, end, value);
         return steps;
     }
     const StepReciprocal reciprocal = step_reciprocal(unsigned_steps);
@@ -409,8 +409,11 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     // bias / (2·steps) = 1/2, or 1/2 - 1/(2·steps) rounded up.
     std::uint64_t acc =
         ((std::uint64_t{1} << 63) - (reciprocal.half_over_steps & toward)) | diagonal;
-    const std::uintptr_t minor_bytes =
-        static_cast<std::uintptr_t>(minor_delta) * sizeof(std::uint32_t);
+    const auto major_bytes = static_cast<std::uintptr_t>(major_delta) * sizeof(std::uint32_t);
+    const auto minor_bytes = static_cast<std::uintptr_t>(minor_delta) * sizeof(std::uint32_t);
+    const auto at = [](std::uintptr_t position) {
+        return reinterpret_cast<std::uint32_t*>(position);
+    };
     std::uintptr_t position = reinterpret_cast<std::uintptr_t>(p);
     const auto advance = [&] {
         const std::uint64_t next = acc + step;
