@@ -430,6 +430,51 @@ TEST_CASE("Circle outlines draw the plain octant walk's pixels, inside or across
     }
 }
 
+TEST_CASE("Circle outlines cut by bands or boxes draw the plain octant walk's pixels") {
+    // Radii up to 120 on a frame a circle can cross from every edge, clipped to bands (all the
+    // columns, a run of rows: the banded replay), to random boxes or to the whole frame.
+    constexpr int width = 300;
+    constexpr int height = 260;
+    const std::uint64_t seed = 53;
+    SplitMix64 random{seed};
+    Framebuffer start(width, height);
+    for (int r = 0; r < height; ++r) {
+        for (int x = 0; x < width; ++x) {
+            start.view().at(x, r) =
+                0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF);
+        }
+    }
+    for (int i = 0; i < 6000; ++i) {
+        const int cx = random.range(-130, width + 130);
+        const int cy = random.range(-130, height + 130);
+        const int radius = random.range(0, 120);
+        const Color color = random_color(random);
+        DeviceBox clip{0, 0, width - 1, height - 1};
+        const int kind = random.range(0, 3);
+        if (kind == 0 || kind == 1) {
+            const int y0 = random.range(-4, height);
+            clip.y0 = y0;
+            clip.y1 = random.range(y0 - 1, std::min(height + 4, y0 + (kind == 0 ? 96 : 8)));
+        } else if (kind == 2) {
+            const int x0 = random.range(-4, width);
+            const int y0 = random.range(-4, height);
+            clip = {x0, y0, random.range(x0 - 1, width + 4), random.range(y0 - 1, height + 4)};
+        }
+
+        Framebuffer fast = start;
+        Canvas fast_canvas(fast.view(), clip);
+        df::raster::stroke_circle(fast_canvas, cx, cy, radius, color);
+
+        Framebuffer reference = start;
+        Canvas reference_canvas(reference.view(), clip);
+        df::raster::for_each_circle_pixel(
+            cx, cy, radius, [&](int x, int y) { reference_canvas.plot(x, y, color); });
+
+        CAPTURE(seed, i, cx, cy, radius, color.argb, clip.x0, clip.y0, clip.x1, clip.y1);
+        REQUIRE(fast == reference);
+    }
+}
+
 TEST_CASE("Opaque bars draw the pixels of the polygon fill of their corners") {
     const std::uint64_t seed = 100;
     SplitMix64 random{seed};
