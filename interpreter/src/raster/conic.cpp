@@ -551,133 +551,173 @@ void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::ui
     }
 }
 
-// A small circle outline crossing the clip box's edge (a band of the frame, mostly, which only
-// cuts rows) in an opaque color, straight to memory. Only the part of the seed's octant walk
-// whose images can reach the clip rows runs: a box that misses row cy sees the side rows cy ± x
-// once x reaches its nearest row, and the cap rows cy ± y only while y is within it, so the walk
-// starts at the first x where either can be visible (its state computed directly:
-// y = round(sqrt(r² - x²)), p = (x + 1)² + y² - y - r²) and stops once y is below the box's
-// nearest row. Each step tests the row images of the half of the circle the box can see (all
-// four when it holds row cy) and, when the circle leaves the clip columns, each pixel's column.
-// The memory offsets of the four rows are kept incrementally and the seed's decision is taken
-// without a branch (its sign has no pattern a predictor learns). W4o, 10,000 circles in bands
-// of 96 rows: 4,100 -> 3,800 instructions and 48 -> 12 simulated mispredicted branches a circle.
-enum class Half : std::uint8_t { Above, Below, Both }; // the clip rows: above, below, around cy
+// The first x >= 0 whose octant height Y(x) = round(sqrt(r² - x²)) is at most t (the midpoint
+// circle's octant is exactly the points (x, Y(x)) with x <= Y(x): docs/algorithms/conics.md):
+// Y(x) <= t exactly when r² - x² <= t² + t. None (the largest i64) when t < 0.
+i64 first_x_at_or_below(i64 radius, i64 t) {
+    if (t < 0) {
+        return std::numeric_limits<i64>::max();
+    }
+    return t >= radius ? 0 : ceil_sqrt(radius * radius - t * t - t);
+}
+
+// The four row families of a circle's octant walk at (x, y): the cap rows cy + y and cy - y
+// (pixels cx ± x) and the side rows cy + x and cy - x (pixels cx ± y).
+enum CircleFamily : unsigned { cap_above = 1, cap_below = 2, side_above = 4, side_below = 8 };
+
+// The octant walk's state and the memory offsets, from the bottom row's first pixel, of pixel cx
+// in each family's row (integers: a pointer is formed only in a visible row and column).
+struct CircleWalk {
+    i64 x;
+    i64 y;
+    i64 p;
+    std::array<i64, 4> offsets; // cap_above, cap_below, side_above, side_below
+};
+
 enum class ColumnCheck : std::uint8_t { No, Yes };
 
-template <Half half, ColumnCheck columns>
-void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
-    assert(r > 0);
-    const DeviceBox& clip = canvas.clip();
-    const i64 lo = i64{clip.y0} - cy;
-    const i64 hi = i64{clip.y1} - cy;
-    assert(half == Half::Above ? lo > 0 : (half == Half::Below ? hi < 0 : lo <= 0 && hi >= 0));
-    const i64 radius = r;
-    // The visible rows' distances from row cy: [near, reach].
-    const i64 near = half == Half::Above ? lo : (half == Half::Below ? -hi : 0);
-    const i64 reach = std::max(hi, -lo);
-    i64 x = 0;
-    i64 y = radius;
-    i64 p = 1 - radius;
-    if (near > 0 && reach < radius) {
-        // The first x with round(sqrt(r² - x²)) <= reach, or x = near.
-        const i64 start = std::min(near, ceil_sqrt(radius * radius - reach * reach - reach));
-        if (start > 0) {
-            const i64 d = radius * radius - start * start;
-            if (d < 0) {
-                return;
-            }
-            x = start;
-            y = floor_sqrt(d);
-            if (d > y * y + y) {
-                ++y;
-            }
-            if (x > y) {
-                return; // past the diagonal: the octant has nothing visible
-            }
-            p = (x + 1) * (x + 1) + y * y - y - radius * radius;
-        }
-    }
-    std::uint32_t* const bottom = canvas.row(0);
-    const i64 stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
-    const auto rows = static_cast<std::uint64_t>(hi - lo);
-    const auto visible = [=](i64 k) {
-        return static_cast<std::uint64_t>(k - lo) <= rows;
-    };
-    const i64 centre_x = cx;
-    const i64 x_first = clip.x0;
-    const auto columns_wide = static_cast<std::uint64_t>(i64{clip.x1} - clip.x0);
-    const auto in_columns = [=](i64 column) {
-        return static_cast<std::uint64_t>(column - x_first) <= columns_wide;
-    };
-    // Offsets from `bottom` of pixel cx in rows cy + y, cy - y, cy + x and cy - x: a pointer is
-    // formed only in a visible row and column.
-    i64 cap_above = centre_x - (cy + y) * stride;
-    i64 cap_below = centre_x - (cy - y) * stride;
-    i64 side_above = centre_x - (cy + x) * stride;
-    i64 side_below = centre_x - (cy - x) * stride;
-    // Pixels cx - d and cx + d (d > 0) of the row at `offset`.
-    const auto pair = [=](i64 offset, i64 d) __attribute__((always_inline)) {
-        if (columns == ColumnCheck::No || in_columns(centre_x - d)) {
+struct CircleStores {
+    std::uint32_t* bottom;
+    i64 stride;
+    std::uint32_t value;
+    i64 centre_x;
+    i64 x_first;
+    std::uint64_t columns_wide; // clip.x1 - clip.x0
+};
+
+// The walk from its state up to x = end (or the diagonal), storing pixels cx - d and cx + d of
+// the rows in `rows` (a duplicate store where d is 0: opaque, the same picture).
+template <unsigned rows, ColumnCheck columns>
+void walk_circle_rows(CircleWalk& walk, i64 end, const CircleStores& to) {
+    i64 x = walk.x;
+    i64 y = walk.y;
+    i64 p = walk.p;
+    i64 ca = walk.offsets[0];
+    i64 cb = walk.offsets[1];
+    i64 sa = walk.offsets[2];
+    i64 sb = walk.offsets[3];
+    std::uint32_t* const bottom = to.bottom;
+    const i64 stride = to.stride;
+    const std::uint32_t value = to.value;
+    const auto pair = [&](i64 offset, i64 d) __attribute__((always_inline)) {
+        if (columns == ColumnCheck::No ||
+            static_cast<std::uint64_t>(to.centre_x - d - to.x_first) <= to.columns_wide) {
             bottom[offset - d] = value;
         }
-        if (columns == ColumnCheck::No || in_columns(centre_x + d)) {
+        if (columns == ColumnCheck::No ||
+            static_cast<std::uint64_t>(to.centre_x + d - to.x_first) <= to.columns_wide) {
             bottom[offset + d] = value;
         }
     };
-    if (x == 0) {
-        // (0, r): the top and bottom pixels and row cy's two.
-        if (columns == ColumnCheck::No || in_columns(centre_x)) {
-            if (half != Half::Below && visible(y)) {
-                bottom[cap_above] = value;
-            }
-            if (half != Half::Above && visible(-y)) {
-                bottom[cap_below] = value;
-            }
+    while (x < end && x <= y) {
+        if constexpr ((rows & cap_above) != 0) {
+            pair(ca, x);
         }
-        if (half == Half::Both) {
-            pair(side_above, y);
+        if constexpr ((rows & cap_below) != 0) {
+            pair(cb, x);
         }
-    }
-    for (;;) {
-        if (x != 0) {
-            if (half != Half::Below && visible(y)) {
-                pair(cap_above, x);
-            }
-            if (half != Half::Above && visible(-y)) {
-                pair(cap_below, x);
-            }
-            if (x == y) {
-                break;
-            }
-            if (half != Half::Below && visible(x)) {
-                pair(side_above, y);
-            }
-            if (half != Half::Above && visible(-x)) {
-                pair(side_below, y);
-            }
+        if constexpr ((rows & side_above) != 0) {
+            pair(sa, y);
+        }
+        if constexpr ((rows & side_below) != 0) {
+            pair(sb, y);
         }
         ++x;
         const i64 down = midpoint_step(x, y, p);
-        cap_above += stride & down;
-        cap_below -= stride & down;
-        side_above -= stride;
-        side_below += stride;
-        if (x > y || y < near) {
-            break; // the diagonal, or the cap rows beyond the box (the side rows cannot reach it)
-        }
+        ca += stride & down;
+        cb -= stride & down;
+        sa -= stride;
+        sb += stride;
     }
+    walk = {x, y, p, {ca, cb, sa, sb}};
 }
 
+template <ColumnCheck columns, std::size_t... rows>
+constexpr auto circle_rows_walkers(std::index_sequence<rows...>) {
+    return std::array{&walk_circle_rows<static_cast<unsigned>(rows), columns>...};
+}
+
+// A small circle outline crossing the clip box's edge (a band of the frame, mostly, which only
+// cuts rows) in an opaque color, straight to memory, without a test a pixel. Each row family
+// meets the clip rows [cy + lo, cy + hi] over one interval of the walk's x (Y does not increase
+// with x): the side rows cy ± x over lo <= ±x <= hi, the cap rows cy ± y over the x with
+// lo <= ±Y(x) <= hi, found with first_x_at_or_below. The walk runs from the first of these x to
+// the last (its state there computed directly: y = Y(x), p = (x + 1)² + y² - y - r²), in pieces
+// between their ends, each storing the families visible all along it (a gap where none is, is
+// jumped over the same way). Columns are tested only when the circle leaves the clip columns.
+// The seed's decision is taken without a branch (its sign has no pattern a predictor learns).
+// W4o through df::render (bands of 96 rows: ~2 such calls a circle): 4,143 -> 3,018
+// instructions a circle in the rasterizer (the plain walk tested each of its four rows a step),
+// 50 -> 18 simulated mispredicted branches.
 template <ColumnCheck columns>
 void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
+    assert(r > 0);
     const DeviceBox& clip = canvas.clip();
-    if (clip.y0 > cy) {
-        opaque_circle_outline_clipped<Half::Above, columns>(canvas, cx, cy, r, value);
-    } else if (clip.y1 < cy) {
-        opaque_circle_outline_clipped<Half::Below, columns>(canvas, cx, cy, r, value);
-    } else {
-        opaque_circle_outline_clipped<Half::Both, columns>(canvas, cx, cy, r, value);
+    const i64 radius = r;
+    const i64 lo = std::max(i64{clip.y0} - cy, -radius);
+    const i64 hi = std::min(i64{clip.y1} - cy, radius);
+    if (lo > hi) {
+        return;
+    }
+    constexpr i64 none = std::numeric_limits<i64>::max();
+    // [begin, end) in x of each family, in CircleFamily order.
+    const std::array<std::pair<i64, i64>, 4> spans{{
+        {first_x_at_or_below(radius, hi), first_x_at_or_below(radius, lo - 1)},
+        {first_x_at_or_below(radius, -lo), first_x_at_or_below(radius, -hi - 1)},
+        {hi < 0 ? none : std::max<i64>(lo, 0), hi + 1},
+        {lo > 0 ? none : std::max<i64>(-hi, 0), -lo + 1},
+    }};
+    const i64 stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+    const i64 centre_x = cx;
+    const CircleStores to{canvas.row(0), stride,
+                          value,         centre_x,
+                          clip.x0,       static_cast<std::uint64_t>(i64{clip.x1} - clip.x0)};
+    static constexpr auto walkers = circle_rows_walkers<columns>(std::make_index_sequence<16>{});
+    CircleWalk walk{0, radius, 1 - radius, {}};
+    const auto place = [&](i64 x, i64 y) {
+        walk.offsets[0] = centre_x - (cy + y) * stride;
+        walk.offsets[1] = centre_x - (cy - y) * stride;
+        walk.offsets[2] = centre_x - (cy + x) * stride;
+        walk.offsets[3] = centre_x - (cy - x) * stride;
+    };
+    place(0, radius);
+    while (walk.x <= walk.y) {
+        // The families visible from walk.x on, and the next x where that changes.
+        unsigned rows = 0;
+        i64 next = none;
+        for (unsigned family = 0; family < 4; ++family) {
+            const auto [begin, end] = spans[family];
+            if (begin >= end) {
+                continue; // never visible
+            }
+            if (begin <= walk.x && walk.x < end) {
+                rows |= 1u << family;
+                next = std::min(next, end);
+            } else if (begin > walk.x) {
+                next = std::min(next, begin);
+            }
+        }
+        if (rows != 0) {
+            walkers[rows](walk, next, to);
+            continue;
+        }
+        if (next == none) {
+            return;
+        }
+        // Nothing visible before x = next: the walk's state there, computed directly.
+        const i64 x = next;
+        const i64 d = radius * radius - x * x;
+        if (d < 0) {
+            return;
+        }
+        i64 y = floor_sqrt(d);
+        if (d > y * y + y) {
+            ++y;
+        }
+        walk.x = x;
+        walk.y = y;
+        walk.p = (x + 1) * (x + 1) + y * y - y - radius * radius;
+        place(x, y);
     }
 }
 
