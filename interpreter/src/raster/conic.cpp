@@ -490,6 +490,17 @@ void for_each_outline_piece(const QuadrantRun& run, Fn&& fn) {
 // ---------------------------------------------------------------------------------------------
 // Outlines and fills
 
+// The seed's step from x - 1 to x (x already incremented) without a branch on the decision
+// parameter, whose sign has no pattern a predictor can learn along the octant. Returns all ones
+// when y stepped down, else 0.
+template <class T>
+[[gnu::always_inline]] inline T midpoint_step(T x, T& y, T& p) {
+    const T down = ~(p >> std::numeric_limits<T>::digits); // p >= 0
+    y += down;
+    p += 2 * x + 1 - ((2 * y) & down);
+    return down;
+}
+
 // A small circle outline wholly inside the clip box in an opaque color: row pointers instead
 // of per-pixel row arithmetic and checks.
 void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
@@ -540,106 +551,173 @@ void opaque_circle_outline_inside(Canvas& canvas, int cx, int cy, int r, std::ui
     }
 }
 
-// A small circle outline crossing the clip box's edge (a band of the frame) in an opaque color:
-// the seed's octant walk, each of its four row images checked once against the clip rows and
-// then its two columns (unless the circle lies within the clip columns), straight to memory. Only
-// the part of the walk whose images can reach the clip rows runs: a band that misses row cy sees
-// the side rows cy ± x once x reaches its nearest row, and the cap rows cy ± y only while y is
-// within it, so the walk starts at the first x where either can be visible (its state computed
-// directly: y = round(sqrt(r² - x²)), p = (x + 1)² + y² - y - r²) and stops once y is below the
-// band's nearest row. Locals are 64-bit so that the stores (uint32, which may alias int) do not
-// force them to be reloaded.
+// The first x >= 0 whose octant height Y(x) = round(sqrt(r² - x²)) is at most t (the midpoint
+// circle's octant is exactly the points (x, Y(x)) with x <= Y(x): docs/algorithms/conics.md):
+// Y(x) <= t exactly when r² - x² <= t² + t. None (the largest i64) when t < 0.
+i64 first_x_at_or_below(i64 radius, i64 t) {
+    if (t < 0) {
+        return std::numeric_limits<i64>::max();
+    }
+    return t >= radius ? 0 : ceil_sqrt(radius * radius - t * t - t);
+}
+
+// The four row families of a circle's octant walk at (x, y): the cap rows cy + y and cy - y
+// (pixels cx ± x) and the side rows cy + x and cy - x (pixels cx ± y).
+enum CircleFamily : unsigned { cap_above = 1, cap_below = 2, side_above = 4, side_below = 8 };
+
+// The octant walk's state and the memory offsets, from the bottom row's first pixel, of pixel cx
+// in each family's row (integers: a pointer is formed only in a visible row and column).
+struct CircleWalk {
+    i64 x;
+    i64 y;
+    i64 p;
+    std::array<i64, 4> offsets; // cap_above, cap_below, side_above, side_below
+};
+
 enum class ColumnCheck : std::uint8_t { No, Yes };
 
+struct CircleStores {
+    std::uint32_t* bottom;
+    i64 stride;
+    std::uint32_t value;
+    i64 centre_x;
+    i64 x_first;
+    std::uint64_t columns_wide; // clip.x1 - clip.x0
+};
+
+// The walk from its state up to x = end (or the diagonal), storing pixels cx - d and cx + d of
+// the rows in `rows` (a duplicate store where d is 0: opaque, the same picture).
+template <unsigned rows, ColumnCheck columns>
+void walk_circle_rows(CircleWalk& walk, i64 end, const CircleStores& to) {
+    i64 x = walk.x;
+    i64 y = walk.y;
+    i64 p = walk.p;
+    i64 ca = walk.offsets[0];
+    i64 cb = walk.offsets[1];
+    i64 sa = walk.offsets[2];
+    i64 sb = walk.offsets[3];
+    std::uint32_t* const bottom = to.bottom;
+    const i64 stride = to.stride;
+    const std::uint32_t value = to.value;
+    const auto pair = [&](i64 offset, i64 d) __attribute__((always_inline)) {
+        if (columns == ColumnCheck::No ||
+            static_cast<std::uint64_t>(to.centre_x - d - to.x_first) <= to.columns_wide) {
+            bottom[offset - d] = value;
+        }
+        if (columns == ColumnCheck::No ||
+            static_cast<std::uint64_t>(to.centre_x + d - to.x_first) <= to.columns_wide) {
+            bottom[offset + d] = value;
+        }
+    };
+    while (x < end && x <= y) {
+        if constexpr ((rows & cap_above) != 0) {
+            pair(ca, x);
+        }
+        if constexpr ((rows & cap_below) != 0) {
+            pair(cb, x);
+        }
+        if constexpr ((rows & side_above) != 0) {
+            pair(sa, y);
+        }
+        if constexpr ((rows & side_below) != 0) {
+            pair(sb, y);
+        }
+        ++x;
+        const i64 down = midpoint_step(x, y, p);
+        ca += stride & down;
+        cb -= stride & down;
+        sa -= stride;
+        sb += stride;
+    }
+    walk = {x, y, p, {ca, cb, sa, sb}};
+}
+
+template <ColumnCheck columns, std::size_t... rows>
+constexpr auto circle_rows_walkers(std::index_sequence<rows...>) {
+    return std::array{&walk_circle_rows<static_cast<unsigned>(rows), columns>...};
+}
+
+// A small circle outline crossing the clip box's edge (a band of the frame, mostly, which only
+// cuts rows) in an opaque color, straight to memory, without a test a pixel. Each row family
+// meets the clip rows [cy + lo, cy + hi] over one interval of the walk's x (Y does not increase
+// with x): the side rows cy ± x over lo <= ±x <= hi, the cap rows cy ± y over the x with
+// lo <= ±Y(x) <= hi, found with first_x_at_or_below. The walk runs from the first of these x to
+// the last (its state there computed directly: y = Y(x), p = (x + 1)² + y² - y - r²), in pieces
+// between their ends, each storing the families visible all along it (a gap where none is, is
+// jumped over the same way). Columns are tested only when the circle leaves the clip columns.
+// The seed's decision is taken without a branch (its sign has no pattern a predictor learns).
+// W4o through df::render (bands of 96 rows: ~2 such calls a circle): 4,143 -> 3,018
+// instructions a circle in the rasterizer (the plain walk tested each of its four rows a step),
+// 50 -> 18 simulated mispredicted branches.
 template <ColumnCheck columns>
 void opaque_circle_outline_clipped(Canvas& canvas, int cx, int cy, int r, std::uint32_t value) {
+    assert(r > 0);
     const DeviceBox& clip = canvas.clip();
-    const i64 lo = i64{clip.y0} - cy;
-    const i64 hi = i64{clip.y1} - cy;
-    const i64 x_first = clip.x0;
-    const i64 x_last = clip.x1;
-    const i64 centre_x = cx;
-    const i64 centre_y = cy;
-    std::uint32_t* const bottom = canvas.row(0);
-    const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
-    // Pixels cx - d and cx + d (once when d is 0) of device row cy + k, where visible.
-    const auto rows = static_cast<std::uint64_t>(hi - lo);
-    const auto pair = [=](i64 k, i64 d) __attribute__((always_inline)) {
-        if (static_cast<std::uint64_t>(k - lo) > rows) {
-            return; // k < lo or k > hi
-        }
-        std::uint32_t* const row = bottom - (centre_y + k) * stride;
-        const i64 a = centre_x - d;
-        const i64 b = centre_x + d;
-        if (columns == ColumnCheck::No || (a >= x_first && a <= x_last)) {
-            row[a] = value;
-        }
-        if (d != 0 && (columns == ColumnCheck::No || (b >= x_first && b <= x_last))) {
-            row[b] = value;
-        }
-    };
-    const auto visit = [&](i64 x, i64 y) __attribute__((always_inline)) {
-        if (x == 0) {
-            pair(y, 0);
-            pair(-y, 0);
-            pair(0, y);
-            return;
-        }
-        pair(y, x);
-        pair(-y, x);
-        if (x != y) {
-            pair(x, y);
-            pair(-x, y);
-        }
-    };
-    if (r == 0) {
-        pair(0, 0);
+    const i64 radius = r;
+    const i64 lo = std::max(i64{clip.y0} - cy, -radius);
+    const i64 hi = std::min(i64{clip.y1} - cy, radius);
+    if (lo > hi) {
         return;
     }
-    const i64 radius = r;
-    // The visible rows' distances from row cy: [near, reach].
-    const i64 near = lo > 0 ? lo : (hi < 0 ? -hi : 0);
-    const i64 reach = std::max(hi, -lo);
-    i64 x = 0;
-    i64 y = radius;
-    i64 p = 1 - radius;
-    if (near > 0) {
-        i64 start = near;
-        if (reach < radius) {
-            // The first x with round(sqrt(r² - x²)) <= reach.
-            start = std::min(start, ceil_sqrt(radius * radius - reach * reach - reach));
-        } else {
-            start = 0;
-        }
-        if (start > 0) {
-            const i64 d = radius * radius - start * start;
-            if (d < 0) {
-                return;
+    constexpr i64 none = std::numeric_limits<i64>::max();
+    // [begin, end) in x of each family, in CircleFamily order.
+    const std::array<std::pair<i64, i64>, 4> spans{{
+        {first_x_at_or_below(radius, hi), first_x_at_or_below(radius, lo - 1)},
+        {first_x_at_or_below(radius, -lo), first_x_at_or_below(radius, -hi - 1)},
+        {hi < 0 ? none : std::max<i64>(lo, 0), hi + 1},
+        {lo > 0 ? none : std::max<i64>(-hi, 0), -lo + 1},
+    }};
+    const i64 stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+    const i64 centre_x = cx;
+    const CircleStores to{canvas.row(0), stride,
+                          value,         centre_x,
+                          clip.x0,       static_cast<std::uint64_t>(i64{clip.x1} - clip.x0)};
+    static constexpr auto walkers = circle_rows_walkers<columns>(std::make_index_sequence<16>{});
+    CircleWalk walk{0, radius, 1 - radius, {}};
+    const auto place = [&](i64 x, i64 y) {
+        walk.offsets[0] = centre_x - (cy + y) * stride;
+        walk.offsets[1] = centre_x - (cy - y) * stride;
+        walk.offsets[2] = centre_x - (cy + x) * stride;
+        walk.offsets[3] = centre_x - (cy - x) * stride;
+    };
+    place(0, radius);
+    while (walk.x <= walk.y) {
+        // The families visible from walk.x on, and the next x where that changes.
+        unsigned rows = 0;
+        i64 next = none;
+        for (unsigned family = 0; family < 4; ++family) {
+            const auto [begin, end] = spans[family];
+            if (begin >= end) {
+                continue; // never visible
             }
-            x = start;
-            y = floor_sqrt(d);
-            if (d > y * y + y) {
-                ++y;
+            if (begin <= walk.x && walk.x < end) {
+                rows |= 1u << family;
+                next = std::min(next, end);
+            } else if (begin > walk.x) {
+                next = std::min(next, begin);
             }
-            if (x > y) {
-                return; // past the diagonal: the octant has nothing visible
-            }
-            p = (x + 1) * (x + 1) + y * y - y - radius * radius;
         }
-    }
-    visit(x, y);
-    while (x < y) {
-        ++x;
-        if (p < 0) {
-            p += 2 * x + 1;
-        } else {
-            --y;
-            p += 2 * (x - y) + 1;
+        if (rows != 0) {
+            walkers[rows](walk, next, to);
+            continue;
         }
-        if (x > y || y < near) {
-            break; // the diagonal, or the cap rows below the band (the side rows cannot reach it)
+        if (next == none) {
+            return;
         }
-        visit(x, y);
+        // Nothing visible before x = next: the walk's state there, computed directly.
+        const i64 x = next;
+        const i64 d = radius * radius - x * x;
+        if (d < 0) {
+            return;
+        }
+        i64 y = floor_sqrt(d);
+        if (d > y * y + y) {
+            ++y;
+        }
+        walk.x = x;
+        walk.y = y;
+        walk.p = (x + 1) * (x + 1) + y * y - y - radius * radius;
+        place(x, y);
     }
 }
 
