@@ -319,13 +319,19 @@ private:
         constexpr std::size_t move_index = variant_index<op::Move>();
         constexpr std::size_t line_index = variant_index<op::Line>();
         while (p != end) {
-            if (end - p >= 3 && ((p[0].index() == color_index) & (p[1].index() == move_index) &
-                                 (p[2].index() == line_index))) {
-                (*this)(*std::get_if<op::SetColor>(p));
-                (*this)(*std::get_if<op::Move>(p + 1));
-                (*this)(*std::get_if<op::Line>(p + 2));
-                p += 3;
-                continue;
+            if (end - p >= 3) {
+                // The three indices read first, then one test of all three (clang warns of `&`
+                // between comparisons that call functions).
+                const std::size_t first = p[0].index();
+                const std::size_t second = p[1].index();
+                const std::size_t third = p[2].index();
+                if ((first == color_index) & (second == move_index) & (third == line_index)) {
+                    (*this)(*std::get_if<op::SetColor>(p));
+                    (*this)(*std::get_if<op::Move>(p + 1));
+                    (*this)(*std::get_if<op::Line>(p + 2));
+                    p += 3;
+                    continue;
+                }
             }
             step(*p);
             ++p;
