@@ -119,6 +119,14 @@ void line_art_segment(df::DisplayFile& file, std::mt19937_64& rng, bool extra) {
     }
 }
 
+// The view of the test frame: window and viewport width x height.
+df::View frame_view() {
+    df::View view;
+    view.width = width;
+    view.height = height;
+    return view;
+}
+
 df::Transform2D random_transform(std::mt19937_64& rng) {
     switch (rng() % 4) {
     case 0:
@@ -140,9 +148,7 @@ TEST_CASE("Line art drawn into any clip box gives the walk's pixels") {
     const std::uint64_t seed = 20261213;
     std::mt19937_64 rng(seed);
     CAPTURE(seed);
-    df::View view;
-    view.width = width;
-    view.height = height;
+    const df::View view = frame_view();
     const auto space = df::pipeline::device_space(view);
     REQUIRE(space);
     int kept = 0;
@@ -187,9 +193,7 @@ TEST_CASE("Line art's bounds equal the bounds walk's for the segment it was reco
     const std::uint64_t seed = 1213;
     std::mt19937_64 rng(seed);
     CAPTURE(seed);
-    df::View view;
-    view.width = width;
-    view.height = height;
+    const df::View view = frame_view();
     const auto space = df::pipeline::device_space(view);
     REQUIRE(space);
     int empty = 0;
@@ -221,9 +225,7 @@ TEST_CASE("Line art's bounds equal the bounds walk's for the segment it was reco
 
 TEST_CASE("A segment with anything but opaque solid 1-pixel strokes is not line art") {
     std::mt19937_64 rng(4242);
-    df::View view;
-    view.width = width;
-    view.height = height;
+    const df::View view = frame_view();
     const auto space = df::pipeline::device_space(view);
     REQUIRE(space);
     for (int trial = 0; trial < 200; ++trial) {
@@ -251,9 +253,7 @@ TEST_CASE("A segment with anything but opaque solid 1-pixel strokes is not line 
 }
 
 TEST_CASE("Line art keeps a drawing of connected lines as runs of a few segments with boxes") {
-    df::View view;
-    view.width = width;
-    view.height = height;
+    const df::View view = frame_view();
     const auto space = df::pipeline::device_space(view);
     REQUIRE(space);
     df::DisplayFile file;
