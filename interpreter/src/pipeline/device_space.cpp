@@ -55,14 +55,18 @@ std::vector<const Segment*> drawing_order(const DisplayFile& file) {
             order.push_back(&row);
         }
     }
+    put_in_drawing_order(order);
+    return order;
+}
+
+void put_in_drawing_order(std::vector<const Segment*>& rows) {
     const auto by_priority = [](const Segment* a, const Segment* b) {
         return a->attributes.priority < b->attributes.priority;
     };
     // Sorted already when priorities are equal or rising: the stable sort would keep it so.
-    if (!std::is_sorted(order.begin(), order.end(), by_priority)) {
-        std::stable_sort(order.begin(), order.end(), by_priority);
+    if (!std::is_sorted(rows.begin(), rows.end(), by_priority)) {
+        std::stable_sort(rows.begin(), rows.end(), by_priority);
     }
-    return order;
 }
 
 bool has_raster_operation(const SegmentView& segment) {

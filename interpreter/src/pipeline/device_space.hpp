@@ -26,6 +26,10 @@ std::optional<DeviceSpace> device_space(const View& view);
 // The visible segments in drawing order: priority, then store (= creation) order.
 std::vector<const Segment*> drawing_order(const DisplayFile& file);
 
+// Rows given in store order put in drawing order (a stable sort by priority, skipped when they
+// are in it already).
+void put_in_drawing_order(std::vector<const Segment*>& rows);
+
 // The view with its frame size clamped to [0, max_frame_dimension]: what every path that
 // allocates the frame itself draws, so that no view can ask for more than 1 GiB of pixels.
 View within_frame_limit(View view);

@@ -414,7 +414,6 @@ struct Renderer::Impl {
         }
         now.segments.resize(rows.size());
         frame_order.clear();
-        bool by_priority = true; // frame_order is sorted already
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const Segment& row = rows[i];
             SegmentState& state = now.segments[i];
@@ -422,19 +421,9 @@ struct Renderer::Impl {
             if (row.attributes.visibility != Visibility::Visible || row.size == 0) {
                 continue;
             }
-            by_priority = by_priority &&
-                          (frame_order.empty() ||
-                           !(row.attributes.priority < frame_order.back()->attributes.priority));
             frame_order.push_back(&row);
-            // The entry of the row found at this place last time, when it is the same name:
-            // no hashing for a display file whose table did not change, and no look at the
-            // entry itself while the row's revision stays what it was.
-            RowCache& known = by_row[i];
-            if (known.entry == nullptr || known.name != row.name) {
-                known.entry = &cache[row.name];
-                known.name = row.name;
-                known.take(*known.entry);
-            }
+            // No look at the entry itself while the row's revision stays what it was.
+            const RowCache& known = known_at(i, row);
             row_entries[i] = known.entry;
             state.bounds = known.bounds; // changed rows' are set below
             if (known.revision != row.revision) {
@@ -452,12 +441,7 @@ struct Renderer::Impl {
             now.segments[i].bounds = by_row[i].bounds;
         }
         changed_rows.clear();
-        if (!by_priority) {
-            std::stable_sort(frame_order.begin(), frame_order.end(),
-                             [](const Segment* a, const Segment* b) {
-                                 return a->attributes.priority < b->attributes.priority;
-                             });
-        }
+        pipeline::put_in_drawing_order(frame_order);
     }
     std::vector<const Segment*> frame_order;
     std::vector<std::size_t> changed_positions; // add_changes' scratch space
@@ -542,6 +526,19 @@ struct Renderer::Impl {
         }
     };
     std::vector<RowCache> by_row;
+
+    // The cache entry of the row at position i (with its copy), found again only when another
+    // name holds the position: no hashing for a display file whose table did not change. by_row
+    // must have a place for every row.
+    RowCache& known_at(std::size_t i, const Segment& row) {
+        RowCache& known = by_row[i];
+        if (known.entry == nullptr || known.name != row.name) {
+            known.entry = &cache[row.name];
+            known.name = row.name;
+            known.take(*known.entry);
+        }
+        return known;
+    }
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
     // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
@@ -702,7 +699,7 @@ struct Renderer::Impl {
         if (!space) {
             return false;
         }
-        add_changes(behind, ahead, catch_up, changed_positions);
+        add_changes_of(behind, ahead, catch_up);
         long long changed_area = 0;
         for (DeviceBox& d : catch_up) {
             d = intersect(d, space->clip_pixels);
@@ -858,21 +855,14 @@ struct Renderer::Impl {
         const std::size_t n = order.size();
         order_bounds.resize(n);
         order_entries.resize(n);
-        // The entries by row position, as refresh finds them: no hashing while the table
-        // stays as it was.
+        // The entries by row position, as refresh finds them.
         const std::span<const Segment> rows = file.segments();
         if (by_row.size() != rows.size()) {
             by_row.assign(rows.size(), RowCache{});
         }
         for (std::size_t i = 0; i < n; ++i) {
             const Segment& row = *order[i];
-            RowCache& known = by_row[static_cast<std::size_t>(&row - rows.data())];
-            if (known.entry == nullptr || known.name != row.name) {
-                known.entry = &cache[row.name];
-                known.name = row.name;
-                known.take(*known.entry);
-            }
-            order_entries[i] = known.entry;
+            order_entries[i] = known_at(static_cast<std::size_t>(&row - rows.data()), row).entry;
         }
         // Bounds of order[first, last); whether any of them holds a raster operation.
         const auto bound = [&](std::size_t first, std::size_t last) {

@@ -131,6 +131,12 @@ public:
 
     const AttributeState& state() const { return state_; }
 
+    // Whether the sink has a path of its own for opaque solid 1-pixel lines (thin_line).
+    static constexpr bool sink_takes_thin_lines =
+        requires(Sink & sink, Point a, const raster::Stroke& stroke, int& phase) {
+        sink.thin_line(a, a, stroke, phase);
+    };
+
     // ---- attributes -----------------------------------------------------------------------
     [[gnu::always_inline]] void operator()(const op::SetColor& o) {
         state_.color = o.color;
@@ -175,7 +181,7 @@ public:
         // A sink with a path of its own for opaque solid 1-pixel lines gets them there, the
         // stroke tested once per change of it rather than per line (W2: 3 instructions a line
         // set against ~15).
-        if constexpr (requires { sink_.thin_line(ends[0], ends[1], stroke_, phase_); }) {
+        if constexpr (sink_takes_thin_lines) {
             if (thin_opaque_) {
                 sink_.thin_line(ends[0], ends[1], stroke_, phase_);
             } else {
@@ -309,7 +315,7 @@ private:
     // Only for a sink that records such lines (BandedSink): for the others the test and the
     // out-of-line loop cost more than they save (W6: 44 instructions a star).
     void walk_instructions(const Instruction* p, const Instruction* const end) {
-        if constexpr (!requires(Point a, int phase) { sink_.thin_line(a, a, stroke_, phase); }) {
+        if constexpr (!sink_takes_thin_lines) {
             for (; p != end; ++p) {
                 step(*p);
             }

@@ -230,9 +230,7 @@ void opaque_walk_steps(const Canvas& canvas, const LineWalk& w, StepRange range,
     if (steps < fine_walk_limit) {
         // The 44-bit walk of opaque_walk_memory; its state at step k, k·F + A < 2^58, is one
         // 64-bit product away.
-        const ShortStepReciprocal reciprocal = steps < step_reciprocal_table_size
-                                                   ? short_step_reciprocals[steps]
-                                                   : fine_step_reciprocal(steps);
+        const ShortStepReciprocal reciprocal = fine_reciprocal(steps);
         const std::uint64_t step = static_cast<std::uint64_t>(w.rise) * reciprocal.unit;
         const std::uint64_t start =
             (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);

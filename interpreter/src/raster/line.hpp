@@ -309,6 +309,13 @@ inline constexpr auto short_step_reciprocals = [] {
     return table;
 }();
 
+// The 44-bit reciprocals of a walk of 1 … fine_walk_limit - 1 steps: looked up below
+// step_reciprocal_table_size steps (the divisions head a short line's latency), divided above.
+inline ShortStepReciprocal fine_reciprocal(std::uint64_t steps) {
+    return steps < step_reciprocal_table_size ? short_step_reciprocals[steps]
+                                              : fine_step_reciprocal(steps);
+}
+
 // The pixel loop of the 44-bit walk: `pixels` steps from the one whose state (k·F + A) is
 // `state`, q being the address (as an integer) of that step's major position at minor offset
 // 0, which may lie outside the buffer; then `end`, the last step's pixel, which an even count
@@ -393,9 +400,7 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
         // The fraction in 44 bits (exact, see fine_step_reciprocal) below the minor offset
         // itself, which the carries build up in the upper bits: no carry to test, and a
         // diagonal (a step of 2^44 + e) needs no case of its own.
-        const ShortStepReciprocal reciprocal = unsigned_steps < step_reciprocal_table_size
-                                                   ? short_step_reciprocals[unsigned_steps]
-                                                   : fine_step_reciprocal(unsigned_steps);
+        const ShortStepReciprocal reciprocal = fine_reciprocal(unsigned_steps);
         const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
         const std::uint64_t state =
             (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
