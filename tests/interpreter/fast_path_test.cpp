@@ -930,6 +930,102 @@ TEST_CASE("Opaque lines across a small clip box draw the unclipped walk's pixels
     }
 }
 
+namespace {
+
+// A point on or near one of the clip box's edges or corners (within a pixel or two of it, now
+// and then exactly on a pixel corner), or anywhere around the box, or far out.
+Point point_at_edge(SplitMix64& random, const DeviceBox& clip) {
+    const double x_lo = clip.x0;
+    const double x_hi = clip.x1 + 1.0;
+    const double y_lo = clip.y0;
+    const double y_hi = clip.y1 + 1.0;
+    const auto near = [&](double v) {
+        return v + random.uniform(-2, 2);
+    };
+    Point p;
+    switch (random.range(0, 7)) {
+    case 0:
+        p = {near(x_lo), random.uniform(y_lo - 30, y_hi + 30)};
+        break;
+    case 1:
+        p = {near(x_hi), random.uniform(y_lo - 30, y_hi + 30)};
+        break;
+    case 2:
+        p = {random.uniform(x_lo - 30, x_hi + 30), near(y_lo)};
+        break;
+    case 3:
+        p = {random.uniform(x_lo - 30, x_hi + 30), near(y_hi)};
+        break;
+    case 4:
+        p = {near(random.range(0, 1) ? x_lo : x_hi), near(random.range(0, 1) ? y_lo : y_hi)};
+        break;
+    case 5:
+        p = {random.uniform(x_lo - 60, x_hi + 60), random.uniform(y_lo - 60, y_hi + 60)};
+        break;
+    case 6:
+        // Far enough for a walk of 2^14 steps or more (the plain walk's case).
+        p = {random.uniform(x_lo - 40000, x_hi + 40000),
+             random.uniform(y_lo - 40000, y_hi + 40000)};
+        break;
+    default:
+        p = {random.uniform(x_lo, x_hi), random.uniform(y_lo, y_hi)};
+        break;
+    }
+    if (random.range(0, 3) == 0) {
+        p = {std::floor(p.x), std::floor(p.y)};
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("stroke_shape's segments cut by any edge or corner of the clip box draw the unclipped "
+          "walk's pixels inside it") {
+    const std::uint64_t seed = 20261214;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    for (int i = 0; i < 20000; ++i) {
+        // The whole canvas (a frame's edges), or a box inside it (a band or a damaged rectangle).
+        const DeviceBox clip = random.range(0, 3) == 0
+                                   ? DeviceBox{0, 0, canvas_width - 1, canvas_height - 1}
+                                   : small_clip(random);
+        Point a = point_at_edge(random, clip);
+        Point b = point_at_edge(random, clip);
+        switch (random.range(0, 7)) {
+        case 0: // horizontal or vertical
+            if (random.range(0, 1)) {
+                b.y = a.y;
+            } else {
+                b.x = a.x;
+            }
+            break;
+        case 1: { // a diagonal, or a tie at half-way
+            const double d = std::floor(random.uniform(-40, 40));
+            a = {std::floor(a.x), std::floor(a.y)};
+            b = {a.x + (random.range(0, 1) ? d : -d), a.y + (random.range(0, 1) ? d : -d / 2)};
+            break;
+        }
+        default:
+            break;
+        }
+        const Color color{0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF)};
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+
+        Framebuffer expected = start;
+        plot_clipped_walk(expected, clip, a, b, algorithm, color);
+
+        Framebuffer shape = start;
+        Canvas shape_canvas(shape.view(), clip);
+        const Point ends[2] = {a, b};
+        df::raster::stroke_shape(shape_canvas, ends, PolylineClosure::Open,
+                                 Stroke{color, 0xFFFF, 1, algorithm});
+
+        CAPTURE(seed, i, a.x, a.y, b.x, b.y, algorithm == LineAlgorithm::Dda, clip.x0, clip.y0,
+                clip.x1, clip.y1);
+        REQUIRE(shape == expected);
+    }
+}
+
 TEST_CASE("stroke_shape of polylines inside the clip box, or nearly, draws the reference pixels") {
     const std::uint64_t seed = 61;
     SplitMix64 random{seed};

@@ -919,6 +919,110 @@ void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const
     }
 }
 
+// The visible steps of the opaque solid 1-pixel line from pixel (ax, ay) to pixel (bx, by)
+// (|coordinates| <= 2^40 + 1, fewer than fine_walk_limit steps) inside box, walked by the
+// 44-bit walk of opaque_walk_memory from its first visible step. Its state at step k is
+// A + k·F, whose part above the fraction is the exact minor offset for every k of the line
+// (fine_step_reciprocal), so the first step whose offset reaches o is ceil((o·2^44 - A) / F)
+// and the last whose offset stays within o is floor(((o + 1)·2^44 - A - 1) / F): two divisions
+// and no branch on the line's orientation or on which sides cut it (selects by sign masks, as
+// in opaque_walk_memory), where line_walk, steps_inside and opaque_walk_steps branch on both
+// and compute the walk's state twice. Returns false, drawing nothing, for a longer line.
+bool clipped_fine_walk(std::uint32_t* bottom, std::ptrdiff_t stride, const DeviceBox& box,
+                       std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
+                       LineAlgorithm algorithm, std::uint32_t value) {
+    const std::int64_t dx = bx - ax;
+    const std::int64_t dy = by - ay;
+    const std::int64_t x_negative = dx >> 63;
+    const std::int64_t y_negative = dy >> 63;
+    const std::int64_t adx = (dx ^ x_negative) - x_negative;
+    const std::int64_t ady = (dy ^ y_negative) - y_negative;
+    const std::int64_t x_major = (ady - adx - 1) >> 63; // all ones when |dx| >= |dy|
+    const std::int64_t length_swap = (adx ^ ady) & x_major;
+    const std::int64_t steps = ady ^ length_swap;
+    const std::int64_t rise = adx ^ length_swap;
+    if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
+        return false;
+    }
+    // Everything in (major, minor) terms: swapped by masks when x is the major axis.
+    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
+    };
+    const std::int64_t major_start = pick(ay, ax);
+    const std::int64_t minor_start = pick(ax, ay);
+    const std::int64_t major_negative = pick(y_negative, x_negative);
+    const std::int64_t minor_negative = pick(x_negative, y_negative);
+    const std::int64_t major_lo = pick(box.y0, box.x0);
+    const std::int64_t major_hi = pick(box.y1, box.x1);
+    const std::int64_t minor_lo = pick(box.x0, box.y0);
+    const std::int64_t minor_hi = pick(box.x1, box.y1);
+    // v·(-1) when the mask is all ones, v when it is 0.
+    const auto signed_by = [](std::int64_t v, std::int64_t negative) {
+        return (v ^ negative) - negative;
+    };
+    // The box's bounds in steps along the major axis and in minor offsets: walking towards
+    // smaller coordinates, the box's high bound is met first.
+    const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
+        return lo ^ ((lo ^ hi) & negative);
+    };
+    const std::int64_t first_major =
+        signed_by(nearer(major_lo, major_hi, major_negative) - major_start, major_negative);
+    const std::int64_t last_major =
+        signed_by(nearer(major_hi, major_lo, major_negative) - major_start, major_negative);
+    const std::int64_t offset_lo =
+        signed_by(nearer(minor_lo, minor_hi, minor_negative) - minor_start, minor_negative);
+    const std::int64_t offset_hi =
+        signed_by(nearer(minor_hi, minor_lo, minor_negative) - minor_start, minor_negative);
+    if (offset_lo > rise || offset_hi < 0) {
+        return true; // the line's box misses the clip box across its minor axis
+    }
+    const auto toward = static_cast<std::uint64_t>(
+        algorithm == LineAlgorithm::Bresenham ? major_negative : minor_negative);
+    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
+    const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
+    const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
+                                                 (reciprocal.half_over_steps & toward));
+    // A horizontal or vertical line (step 0) has offset 0 all along, inside the box here: any
+    // positive divisor then leaves the bounds below (at most 0) and above (at least 1) alone.
+    const std::int64_t divisor = step + (step == 0);
+    // offset_lo <= 0 gives a numerator of at most -A: a quotient of at most 0 (truncation).
+    const std::int64_t reach = std::max<std::int64_t>(offset_lo, 0) << fine_fraction_bits;
+    const std::int64_t first_minor = (reach - start + divisor - 1) / divisor;
+    const std::int64_t within = (std::min(offset_hi, rise) + 1) << fine_fraction_bits;
+    const std::int64_t last_minor = (within - start - 1) / divisor;
+    const std::int64_t first = std::max({first_major, first_minor, std::int64_t{0}});
+    const std::int64_t last = std::min({last_major, last_minor, steps});
+    if (first > last) {
+        return true;
+    }
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const std::ptrdiff_t major_delta = y_delta ^ swap;
+    const std::ptrdiff_t minor_delta = x_delta ^ swap;
+    // Addresses as integers (wrapping): the line's start may lie far outside the buffer.
+    const auto bytes = [](std::int64_t pixels) {
+        return static_cast<std::uintptr_t>(pixels) * sizeof(std::uint32_t);
+    };
+    const std::uintptr_t origin = reinterpret_cast<std::uintptr_t>(bottom) + bytes(ax) -
+                                  bytes(ay) * static_cast<std::uintptr_t>(stride);
+    const std::uintptr_t q = origin + bytes(first) * static_cast<std::uintptr_t>(major_delta);
+    const auto last_offset = static_cast<std::int64_t>(
+        static_cast<std::uint64_t>(start + last * step) >> fine_fraction_bits);
+    auto* const end = reinterpret_cast<std::uint32_t*>(
+        origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
+        bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
+    assert(
+        box.contains(static_cast<int>(pick(minor_start + signed_by(last_offset, minor_negative),
+                                           major_start + signed_by(last, major_negative))),
+                     static_cast<int>(pick(major_start + signed_by(last, major_negative),
+                                           minor_start + signed_by(last_offset, minor_negative)))));
+    fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
+                     static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
+                     end, value);
+    return true;
+}
+
 // stroke_shape's opaque solid 1-pixel polyline: each segment drawn whole (a shared vertex
 // drawn twice in one opaque colour changes nothing, so the pixels are stroke_segments'), with
 // no pattern index. A vertex's code (RegionCoder): 0 inside the clip box, else the sides it
@@ -963,10 +1067,15 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
         } else if ((code_a | code_b) < 16) {
             // Exact end points, one or both outside: the visible steps, walked as above.
             if ((code_a & code_b) == 0) {
-                const LineWalk w =
-                    line_walk(floor_to_int64(a.x), floor_to_int64(a.y), floor_to_int64(b.x),
-                              floor_to_int64(b.y), stroke.algorithm);
-                draw_opaque_steps(canvas, w, steps_inside(w, box), stroke.color);
+                const std::int64_t ax = floor_to_int64(a.x);
+                const std::int64_t ay = floor_to_int64(a.y);
+                const std::int64_t bx = floor_to_int64(b.x);
+                const std::int64_t by = floor_to_int64(b.y);
+                if (!clipped_fine_walk(bottom, stride, clip, ax, ay, bx, by, stroke.algorithm,
+                                       value)) {
+                    const LineWalk w = line_walk(ax, ay, bx, by, stroke.algorithm);
+                    draw_opaque_steps(canvas, w, steps_inside(w, box), stroke.color);
+                }
             }
         } else if ((code_a & code_b & 15u) == 0) {
             const SegmentPlan plan = plan_segment(a, b, stroke.algorithm);
