@@ -944,40 +944,35 @@ bool clipped_fine_walk(std::uint32_t* bottom, std::ptrdiff_t stride, const Devic
     if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
         return false;
     }
-    // Everything in (major, minor) terms: swapped by masks when x is the major axis.
-    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
-        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
-    };
-    const std::int64_t major_start = pick(ay, ax);
-    const std::int64_t minor_start = pick(ax, ay);
-    const std::int64_t major_negative = pick(y_negative, x_negative);
-    const std::int64_t minor_negative = pick(x_negative, y_negative);
-    const std::int64_t major_lo = pick(box.y0, box.x0);
-    const std::int64_t major_hi = pick(box.y1, box.x1);
-    const std::int64_t minor_lo = pick(box.x0, box.y0);
-    const std::int64_t minor_hi = pick(box.x1, box.y1);
     // v·(-1) when the mask is all ones, v when it is 0.
     const auto signed_by = [](std::int64_t v, std::int64_t negative) {
         return (v ^ negative) - negative;
     };
-    // The box's bounds in steps along the major axis and in minor offsets: walking towards
-    // smaller coordinates, the box's high bound is met first.
+    // The distances along x (in steps of sign dx) from a to the box's two sides: walking
+    // towards smaller coordinates the high side comes first. Likewise along y.
     const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
         return lo ^ ((lo ^ hi) & negative);
     };
-    const std::int64_t first_major =
-        signed_by(nearer(major_lo, major_hi, major_negative) - major_start, major_negative);
-    const std::int64_t last_major =
-        signed_by(nearer(major_hi, major_lo, major_negative) - major_start, major_negative);
-    const std::int64_t offset_lo =
-        signed_by(nearer(minor_lo, minor_hi, minor_negative) - minor_start, minor_negative);
-    const std::int64_t offset_hi =
-        signed_by(nearer(minor_hi, minor_lo, minor_negative) - minor_start, minor_negative);
+    const std::int64_t x_first = signed_by(nearer(box.x0, box.x1, x_negative) - ax, x_negative);
+    const std::int64_t x_last = signed_by(nearer(box.x1, box.x0, x_negative) - ax, x_negative);
+    const std::int64_t y_first = signed_by(nearer(box.y0, box.y1, y_negative) - ay, y_negative);
+    const std::int64_t y_last = signed_by(nearer(box.y1, box.y0, y_negative) - ay, y_negative);
+    // Along the major axis they bound the steps, along the minor axis the offsets: swapped by
+    // masks when x is the major axis.
+    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
+    };
+    const std::int64_t first_major = pick(y_first, x_first);
+    const std::int64_t last_major = pick(y_last, x_last);
+    const std::int64_t offset_lo = pick(x_first, y_first);
+    const std::int64_t offset_hi = pick(x_last, y_last);
     if (offset_lo > rise || offset_hi < 0) {
         return true; // the line's box misses the clip box across its minor axis
     }
+    // The tie goes towards a when a has the larger major (Bresenham) or minor (DDA) coordinate.
+    const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
     const auto toward = static_cast<std::uint64_t>(
-        algorithm == LineAlgorithm::Bresenham ? major_negative : minor_negative);
+        (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
     const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
     const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
     const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
@@ -1012,11 +1007,8 @@ bool clipped_fine_walk(std::uint32_t* bottom, std::ptrdiff_t stride, const Devic
     auto* const end = reinterpret_cast<std::uint32_t*>(
         origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
         bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
-    assert(
-        box.contains(static_cast<int>(pick(minor_start + signed_by(last_offset, minor_negative),
-                                           major_start + signed_by(last, major_negative))),
-                     static_cast<int>(pick(major_start + signed_by(last, major_negative),
-                                           minor_start + signed_by(last_offset, minor_negative)))));
+    assert(box.contains(static_cast<int>(ax + signed_by(pick(last_offset, last), x_negative)),
+                        static_cast<int>(ay + signed_by(pick(last, last_offset), y_negative))));
     fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
                      static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
                      end, value);
