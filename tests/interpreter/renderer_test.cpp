@@ -252,7 +252,8 @@ TEST_CASE("Moving a few segments of many redraws only their damaged rectangles")
     const df::View view = view_of(640, 480);
     df::Renderer renderer;
     renderer.render_frame(file, view);
-    renderer.render_frame(file, view); // both buffers hold the picture now
+    renderer.render_frame(file, view); // nothing changed: nothing redrawn
+    CHECK(renderer.last_stats().damaged_pixels == 0);
     file.set_transform(7, df::Transform2D::translate(5, 0));
     file.set_transform(50, df::Transform2D::translate(0, 5));
     const df::Framebuffer& frame = renderer.render_frame(file, view);
@@ -262,6 +263,29 @@ TEST_CASE("Moving a few segments of many redraws only their damaged rectangles")
     df::Framebuffer expected;
     df::render(file, view, expected);
     CHECK(frame == expected);
+}
+
+TEST_CASE("render_frame draws every frame into the one framebuffer that front() returns") {
+    // A frame patches the last frame's picture in place: the result of the last call is what
+    // the next one starts from.
+    df::DisplayFile file;
+    file.create_segment(1);
+    file.circle({40, 40}, 10);
+    file.close_segment();
+    df::Renderer renderer;
+    const df::View view = view_of(100, 80);
+    const df::Framebuffer& first = renderer.render_frame(file, view);
+    CHECK(&first == &renderer.front());
+    for (int frame = 1; frame <= 4; ++frame) {
+        file.set_transform(1, df::Transform2D::translate(3.0 * frame, 2.0 * frame));
+        const df::Framebuffer& shown = renderer.render_frame(file, view);
+        CAPTURE(frame);
+        CHECK(&shown == &first);
+        CHECK_FALSE(renderer.last_stats().full);
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        CHECK(shown == expected);
+    }
 }
 
 TEST_CASE("A flood fill anywhere makes every frame a full single-threaded redraw") {

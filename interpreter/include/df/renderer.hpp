@@ -1,9 +1,9 @@
 // Renderer: the interpreter for programs that draw frame after frame (the viewer, dfrender,
-// animations). It owns a double-buffered Frame, renders full frames in horizontal bands on
-// several threads, and when only a few segments changed since the back buffer was last drawn
-// redraws only the damaged region: the old and new device bounds of the changed segments,
-// where the segments that intersect it are drawn again in priority order, clipped to it. Every
-// path gives exactly the pixels of df::render (tested on random edit sequences).
+// animations). It owns one framebuffer, renders full frames into it in horizontal bands on
+// several threads, and when only a few segments changed since its last frame redraws only the
+// damaged region in place: the old and new device bounds of the changed segments, where the
+// segments that intersect it are drawn again in priority order, clipped to it. Every path
+// gives exactly the pixels of df::render (tested on random edit sequences).
 #pragma once
 
 #include <df/display_file.hpp>
@@ -39,9 +39,11 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Draws the display file into the back buffer (incrementally when it can), swaps, and
-    // returns the front buffer, which holds the new picture until the next call.
+    // Draws the display file into the renderer's framebuffer (by patching the last frame's
+    // picture when it can) and returns it: it holds the new picture until the next call,
+    // which draws into the same framebuffer (copy the picture to keep it).
     const Framebuffer& render_frame(const DisplayFile& file, const View& view);
+    // The last frame's picture (render_frame's result).
     const Framebuffer& front() const;
 
     // A full redraw into any framebuffer, on the renderer's threads.

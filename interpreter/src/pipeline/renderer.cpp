@@ -265,9 +265,13 @@ struct Renderer::Impl {
 
     RenderOptions options;
     WorkerPool pool;
-    Frame frame;
-    Snapshot shown[2]; // what each of the frame's two buffers holds
-    int back = 0;      // which of shown[] is the back buffer
+    // One picture, patched in place: render_frame's picture need only last until the next
+    // call, so the next frame starts from it and redraws only what changed since (with two
+    // buffers a frame started from the picture before last: it either redrew the damage of
+    // two frames, or first copied the last frame's damage across, which cost W7 a third of
+    // its time for 8 % of its instructions).
+    Framebuffer picture;
+    Snapshot shown; // what picture holds
     std::unordered_map<SegmentName, CacheEntry> cache;
     std::optional<View> cache_view;
     RenderStats stats;
@@ -662,7 +666,7 @@ struct Renderer::Impl {
     std::vector<CacheEntry*> order_entries; // parallel to order_bounds
     // render_frame's lists, kept so that a frame allocates nothing once they have grown: the
     // damage, the segments meeting a damaged rectangle with their entries and line art, and the
-    // snapshot of the frame before last (reused for the next one).
+    // snapshot before the last one (reused for the next one).
     std::vector<DeviceBox> frame_damage;
     std::vector<const Segment*> touching_rows;
     std::vector<CacheEntry*> touching_entries;
@@ -680,82 +684,6 @@ struct Renderer::Impl {
     std::vector<Patch> patches;
     std::vector<const Segment*> patch_rows;
     std::vector<const pipeline::LineArt*> patch_art;
-    // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
-    // when that is cheap: where both pictures are of one view and no raster operation, they
-    // differ only inside the old and new bounds of the segments that changed between them
-    // (left in catch_up). The next frame then redraws only what changed since the last one,
-    // instead of what changed in the last two: half the damage of a double-buffered
-    // animation, for the price of a copy, which copy_catch_up makes once the frame's own
-    // damage is known (none for a full redraw; none inside what the frame redraws anyway).
-    bool plan_catch_up() {
-        const Snapshot& behind = shown[back];
-        const Snapshot& ahead = shown[1 - back];
-        catch_up.clear();
-        if (options.incremental != Incremental::On || !behind.valid || !ahead.valid ||
-            behind.whole || ahead.whole || !(behind.view == ahead.view)) {
-            return false;
-        }
-        const auto space = pipeline::device_space(ahead.view);
-        if (!space) {
-            return false;
-        }
-        add_changes_of(behind, ahead, catch_up);
-        long long changed_area = 0;
-        for (DeviceBox& d : catch_up) {
-            d = intersect(d, space->clip_pixels);
-            changed_area += area(d);
-        }
-        const long long frame_area = static_cast<long long>(frame.width()) * frame.height();
-        if (changed_area * 2 > frame_area) {
-            catch_up.clear();
-            return false; // as dear as a redraw
-        }
-        return true;
-    }
-    std::vector<DeviceBox> catch_up;
-
-    // Copies the catch_up rectangles from the front buffer to the back, but for the parts of
-    // each row inside the damaged rectangles (at most 64), which are cleared and redrawn.
-    void copy_catch_up(std::span<const DeviceBox> damage) {
-        const Framebuffer& from = frame.front();
-        Framebuffer& to = frame.back();
-        const int height = frame.height();
-        std::array<DeviceBox, 64> inside{}; // the damage within c
-        std::array<std::pair<int, int>, 64> covered{};
-        for (const DeviceBox& c : catch_up) {
-            std::size_t m = 0;
-            for (const DeviceBox& d : damage) {
-                const DeviceBox both = intersect(c, d);
-                if (!both.empty() && m < inside.size()) {
-                    inside[m++] = both;
-                }
-            }
-            for (int y = c.y0; y <= c.y1; ++y) {
-                std::size_t n = 0;
-                for (std::size_t k = 0; k < m; ++k) {
-                    if (inside[k].y0 <= y && y <= inside[k].y1) {
-                        covered[n++] = {inside[k].x0, inside[k].x1};
-                    }
-                }
-                if (n > 1) {
-                    std::sort(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(n));
-                }
-                const std::ptrdiff_t row = (height - 1 - y) * from.stride();
-                int x = c.x0;
-                const auto copy_to = [&](int end) { // [x, end)
-                    if (end > x) {
-                        std::copy_n(from.data() + row + x, end - x, to.data() + row + x);
-                    }
-                };
-                for (std::size_t k = 0; k < n; ++k) {
-                    copy_to(covered[k].first);
-                    x = std::max(x, covered[k].second + 1);
-                }
-                copy_to(c.x1 + 1);
-            }
-        }
-    }
-
     // order_bounds as four arrays (an empty box as one no rectangle meets), so that the boxes
     // are tested against a damaged rectangle four at a time.
     std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
@@ -908,7 +836,7 @@ Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options
 Renderer::~Renderer() = default;
 
 const Framebuffer& Renderer::front() const {
-    return impl_->frame.front();
+    return impl_->picture;
 }
 const RenderStats& Renderer::last_stats() const {
     return impl_->stats;
@@ -955,15 +883,12 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     const View view = pipeline::within_frame_limit(requested);
     const int width = std::max(0, view.width);
     const int height = std::max(0, view.height);
-    if (s.frame.width() != width || s.frame.height() != height) {
-        s.frame.resize(width, height);
-        s.shown[0] = {};
-        s.shown[1] = {};
+    Framebuffer& target = s.picture;
+    if (target.width() != width || target.height() != height) {
+        target.resize(width, height);
+        s.shown = {};
     }
-    Framebuffer& target = s.frame.back();
-    // Once caught up, the back buffer shows what the front one does.
-    const bool caught_up = s.plan_catch_up();
-    const Snapshot& old = s.shown[caught_up ? 1 - s.back : s.back];
+    const Snapshot& old = s.shown;
     Snapshot& now = s.spare;
     now.valid = true;
     now.whole = false;
@@ -972,10 +897,8 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!space || width == 0 || height == 0) {
         target.clear(view.background);
         now.segments.clear();
-        std::swap(s.shown[s.back], now);
-        s.frame.swap();
-        s.back = 1 - s.back;
-        return s.frame.front();
+        std::swap(s.shown, now);
+        return target;
     }
     bool whole = false;
     const std::span<const Segment> rows = file.segments();
@@ -1009,9 +932,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
         s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
     } else {
-        if (caught_up) {
-            s.copy_catch_up(damage);
-        }
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
         // in priority order, clipped to it. The segments and their line art are found first,
         // on this thread (finding line art may record it); the rectangles do not overlap
@@ -1065,10 +985,8 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             }
         }
     }
-    std::swap(s.shown[s.back], now); // now: the old snapshot, to be reused
-    s.frame.swap();
-    s.back = 1 - s.back;
-    return s.frame.front();
+    std::swap(s.shown, now); // now: the old snapshot, to be reused
+    return target;
 }
 
 } // namespace df
