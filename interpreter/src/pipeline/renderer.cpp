@@ -402,8 +402,8 @@ struct Renderer::Impl {
     // Brings the cache up to date for the visible, non-empty rows: exact bounds (a walk of each
     // segment, on the pool's threads when many are stale) unless many changed, which get
     // conservative ones without a walk (fill_loosely). The map's nodes are made first, on
-    // this thread, so that the workers only write into distinct entries. row_entries[i] is
-    // then row i's entry (none for an invisible or empty row).
+    // this thread, so that the workers only write into distinct entries. by_row[i].entry is
+    // then row i's entry (for a visible, non-empty row).
     //
     // In the same pass: `now` gets every row's state (name, revision, bounds), and
     // frame_order the visible, non-empty rows in drawing order (pipeline::drawing_order's).
@@ -412,7 +412,6 @@ struct Renderer::Impl {
         use_view(view);
         forget_deleted(file);
         stale.clear();
-        row_entries.assign(rows.size(), nullptr);
         if (by_row.size() != rows.size()) {
             by_row.assign(rows.size(), RowCache{});
         }
@@ -428,7 +427,6 @@ struct Renderer::Impl {
             frame_order.push_back(&row);
             // No look at the entry itself while the row's revision stays what it was.
             const RowCache& known = known_at(i, row);
-            row_entries[i] = known.entry;
             state.bounds = known.bounds; // changed rows' are set below
             if (known.revision != row.revision) {
                 changed.push_back({&row, known.entry});
@@ -510,7 +508,6 @@ struct Renderer::Impl {
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
     std::vector<std::size_t> changed_rows; // the rows of changed and stale
-    std::vector<CacheEntry*> row_entries;
     // The cache entry of each row position's name the last time (node pointers of the map
     // stay valid until it is cleared), with a copy of what render_frame reads of it, so that a
     // frame's pass over the rows reads one array instead of a thousand map nodes.
@@ -688,23 +685,32 @@ struct Renderer::Impl {
     // are tested against a damaged rectangle four at a time.
     std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
 
-    void split_bounds() {
-        const std::size_t n = order_bounds.size();
+    // order_bounds, order_entries and the four arrays from the rows' states and entries, in
+    // one pass over frame_order (which points into rows); whether any of the segments holds a
+    // raster operation.
+    bool bounds_in_order(std::span<const Segment> rows, const Snapshot& now) {
+        const std::size_t n = frame_order.size();
+        order_bounds.resize(n);
+        order_entries.resize(n);
         bounds_x0.resize(n);
         bounds_y0.resize(n);
         bounds_x1.resize(n);
         bounds_y1.resize(n);
+        bool whole = false;
         for (std::size_t k = 0; k < n; ++k) {
-            DeviceBox b = order_bounds[k];
-            if (b.empty()) {
-                b = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
-                     std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
-            }
-            bounds_x0[k] = b.x0;
-            bounds_y0[k] = b.y0;
-            bounds_x1[k] = b.x1;
-            bounds_y1[k] = b.y1;
+            const auto i = static_cast<std::size_t>(frame_order[k] - rows.data());
+            const RowCache& known = by_row[i];
+            const DeviceBox b = now.segments[i].bounds;
+            order_bounds[k] = b;
+            order_entries[k] = known.entry;
+            whole |= known.raster_operation;
+            const bool empty = b.empty();
+            bounds_x0[k] = empty ? std::numeric_limits<int>::max() : b.x0;
+            bounds_y0[k] = empty ? std::numeric_limits<int>::max() : b.y0;
+            bounds_x1[k] = empty ? std::numeric_limits<int>::min() : b.x1;
+            bounds_y1[k] = empty ? std::numeric_limits<int>::min() : b.y1;
         }
+        return whole;
     }
 
     // The segments of order whose bounds meet d (not empty), in order, and their entries. A
@@ -900,19 +906,10 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         std::swap(s.shown, now);
         return target;
     }
-    bool whole = false;
     const std::span<const Segment> rows = file.segments();
     s.refresh(file, *space, view, rows, now);
     const std::span<const Segment* const> order = s.frame_order;
-    // The bounds in drawing order, from the states (order points into rows).
-    s.order_bounds.clear();
-    s.order_entries.clear();
-    for (const Segment* row : order) {
-        const auto i = static_cast<std::size_t>(row - rows.data());
-        s.order_bounds.push_back(now.segments[i].bounds);
-        s.order_entries.push_back(s.row_entries[i]);
-        whole = whole || s.by_row[i].raster_operation;
-    }
+    const bool whole = s.bounds_in_order(rows, now);
     now.whole = whole;
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
@@ -940,7 +937,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*>& touching = s.touching_rows;
         std::vector<Impl::CacheEntry*>& entries = s.touching_entries;
-        s.split_bounds();
         s.patches.clear();
         s.patch_rows.clear();
         s.patch_art.clear();
