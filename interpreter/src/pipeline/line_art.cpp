@@ -141,6 +141,18 @@ void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
     }
 }
 
+void prefetch_line_art(const LineArt& art) {
+    constexpr std::size_t line = 64; // bytes
+    const auto prefetch = [](const void* data, std::size_t bytes) {
+        const auto* first = static_cast<const unsigned char*>(data);
+        for (std::size_t offset = 0; offset < bytes; offset += line) {
+            __builtin_prefetch(first + offset);
+        }
+    };
+    prefetch(art.runs.data(), art.runs.size() * sizeof(LineArt::Run));
+    prefetch(art.points.data(), art.points.size() * sizeof(Point));
+}
+
 DeviceBounds bounds_of(const LineArt& art, const DeviceSpace& space) {
     if (art.runs.empty()) {
         return DeviceBounds{};

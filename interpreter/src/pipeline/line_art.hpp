@@ -56,6 +56,10 @@ bool record_line_art(const SegmentView& segment, const Transform2D& to_device, C
 // Draws the recorded segment into the canvas: the pixels of the walk inside its clip box.
 void draw_line_art(const LineArt& art, raster::Canvas& canvas);
 
+// Asks the cache for the art's runs and points, a while before draw_line_art draws it: the art
+// of a segment met by a damaged rectangle was mostly last read frames ago.
+void prefetch_line_art(const LineArt& art);
+
 // The segment's bounds as bounds_of(segment, ...) (bounds_sink.hpp) gives them for the segment
 // the art was recorded from: its strokes' end pixels padded by one, within space.clip_pixels.
 DeviceBounds bounds_of(const LineArt& art, const DeviceSpace& space);

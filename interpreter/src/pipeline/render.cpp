@@ -52,6 +52,12 @@ void draw_segments_from(const DisplayFile& file, Color background, const DeviceS
     WalkBuffers buffers;
     for (std::size_t i = 0; i < order.size(); ++i) {
         const Segment* row = order[i];
+        // The next segment's line art is asked for while this one is drawn (W7 / W6
+        // 0.116-0.118 -> 0.106-0.110 in one process, alternated; with the prefetch of the
+        // damaged rows, 0.096-0.098).
+        if (i + 1 < art.size() && art[i + 1] != nullptr) {
+            prefetch_line_art(*art[i + 1]);
+        }
         if (i < art.size() && art[i] != nullptr) {
             draw_line_art(*art[i], canvas);
             continue;

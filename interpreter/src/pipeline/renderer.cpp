@@ -960,8 +960,27 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         const auto draw_patch = [&](unsigned i) {
             const Impl::Patch& patch = s.patches[i];
             const DeviceBox& d = patch.box;
+            // The rectangle's rows lie in different pages of a frame mostly outside the cache
+            // (the damage was last drawn long ago): each row is asked for a few rows before
+            // it is cleared, so that its misses overlap the clearing of the rows before it
+            // (W7 / W6 0.116-0.118 -> 0.098-0.104 in one process, alternated).
+            constexpr int rows_ahead = 8;
+            const int columns = d.x1 - d.x0 + 1;
+            const auto prefetch_row = [&](int y) {
+                const std::uint32_t* row = pixels.row(height - 1 - y) + d.x0;
+                for (int x = 0; x < columns; x += 16) {
+                    __builtin_prefetch(row + x, 1);
+                }
+                __builtin_prefetch(row + columns - 1, 1);
+            };
+            for (int y = d.y0; y <= std::min(d.y1, d.y0 + rows_ahead - 1); ++y) {
+                prefetch_row(y);
+            }
             for (int y = d.y0; y <= d.y1; ++y) {
-                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
+                if (y + rows_ahead <= d.y1) {
+                    prefetch_row(y + rows_ahead);
+                }
+                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, columns,
                                     view.background.argb);
             }
             pipeline::draw_segments(
