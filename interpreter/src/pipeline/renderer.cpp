@@ -265,9 +265,13 @@ struct Renderer::Impl {
 
     RenderOptions options;
     WorkerPool pool;
-    Frame frame;
-    Snapshot shown[2]; // what each of the frame's two buffers holds
-    int back = 0;      // which of shown[] is the back buffer
+    // One picture, patched in place: render_frame's picture need only last until the next
+    // call, so the next frame starts from it and redraws only what changed since (with two
+    // buffers a frame started from the picture before last: it either redrew the damage of
+    // two frames, or first copied the last frame's damage across, which cost W7 a third of
+    // its time for 8 % of its instructions).
+    Framebuffer picture;
+    Snapshot shown; // what picture holds
     std::unordered_map<SegmentName, CacheEntry> cache;
     std::optional<View> cache_view;
     RenderStats stats;
@@ -398,8 +402,8 @@ struct Renderer::Impl {
     // Brings the cache up to date for the visible, non-empty rows: exact bounds (a walk of each
     // segment, on the pool's threads when many are stale) unless many changed, which get
     // conservative ones without a walk (fill_loosely). The map's nodes are made first, on
-    // this thread, so that the workers only write into distinct entries. row_entries[i] is
-    // then row i's entry (none for an invisible or empty row).
+    // this thread, so that the workers only write into distinct entries. by_row[i].entry is
+    // then row i's entry (for a visible, non-empty row).
     //
     // In the same pass: `now` gets every row's state (name, revision, bounds), and
     // frame_order the visible, non-empty rows in drawing order (pipeline::drawing_order's).
@@ -408,7 +412,6 @@ struct Renderer::Impl {
         use_view(view);
         forget_deleted(file);
         stale.clear();
-        row_entries.assign(rows.size(), nullptr);
         if (by_row.size() != rows.size()) {
             by_row.assign(rows.size(), RowCache{});
         }
@@ -424,7 +427,6 @@ struct Renderer::Impl {
             frame_order.push_back(&row);
             // No look at the entry itself while the row's revision stays what it was.
             const RowCache& known = known_at(i, row);
-            row_entries[i] = known.entry;
             state.bounds = known.bounds; // changed rows' are set below
             if (known.revision != row.revision) {
                 changed.push_back({&row, known.entry});
@@ -506,7 +508,6 @@ struct Renderer::Impl {
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
     std::vector<std::size_t> changed_rows; // the rows of changed and stale
-    std::vector<CacheEntry*> row_entries;
     // The cache entry of each row position's name the last time (node pointers of the map
     // stay valid until it is cleared), with a copy of what render_frame reads of it, so that a
     // frame's pass over the rows reads one array instead of a thousand map nodes.
@@ -662,7 +663,7 @@ struct Renderer::Impl {
     std::vector<CacheEntry*> order_entries; // parallel to order_bounds
     // render_frame's lists, kept so that a frame allocates nothing once they have grown: the
     // damage, the segments meeting a damaged rectangle with their entries and line art, and the
-    // snapshot of the frame before last (reused for the next one).
+    // snapshot before the last one (reused for the next one).
     std::vector<DeviceBox> frame_damage;
     std::vector<const Segment*> touching_rows;
     std::vector<CacheEntry*> touching_entries;
@@ -680,103 +681,36 @@ struct Renderer::Impl {
     std::vector<Patch> patches;
     std::vector<const Segment*> patch_rows;
     std::vector<const pipeline::LineArt*> patch_art;
-    // Plans bringing the back buffer (the frame before last) up to the front (the last frame)
-    // when that is cheap: where both pictures are of one view and no raster operation, they
-    // differ only inside the old and new bounds of the segments that changed between them
-    // (left in catch_up). The next frame then redraws only what changed since the last one,
-    // instead of what changed in the last two: half the damage of a double-buffered
-    // animation, for the price of a copy, which copy_catch_up makes once the frame's own
-    // damage is known (none for a full redraw; none inside what the frame redraws anyway).
-    bool plan_catch_up() {
-        const Snapshot& behind = shown[back];
-        const Snapshot& ahead = shown[1 - back];
-        catch_up.clear();
-        if (options.incremental != Incremental::On || !behind.valid || !ahead.valid ||
-            behind.whole || ahead.whole || !(behind.view == ahead.view)) {
-            return false;
-        }
-        const auto space = pipeline::device_space(ahead.view);
-        if (!space) {
-            return false;
-        }
-        add_changes_of(behind, ahead, catch_up);
-        long long changed_area = 0;
-        for (DeviceBox& d : catch_up) {
-            d = intersect(d, space->clip_pixels);
-            changed_area += area(d);
-        }
-        const long long frame_area = static_cast<long long>(frame.width()) * frame.height();
-        if (changed_area * 2 > frame_area) {
-            catch_up.clear();
-            return false; // as dear as a redraw
-        }
-        return true;
-    }
-    std::vector<DeviceBox> catch_up;
-
-    // Copies the catch_up rectangles from the front buffer to the back, but for the parts of
-    // each row inside the damaged rectangles (at most 64), which are cleared and redrawn.
-    void copy_catch_up(std::span<const DeviceBox> damage) {
-        const Framebuffer& from = frame.front();
-        Framebuffer& to = frame.back();
-        const int height = frame.height();
-        std::array<DeviceBox, 64> inside{}; // the damage within c
-        std::array<std::pair<int, int>, 64> covered{};
-        for (const DeviceBox& c : catch_up) {
-            std::size_t m = 0;
-            for (const DeviceBox& d : damage) {
-                const DeviceBox both = intersect(c, d);
-                if (!both.empty() && m < inside.size()) {
-                    inside[m++] = both;
-                }
-            }
-            for (int y = c.y0; y <= c.y1; ++y) {
-                std::size_t n = 0;
-                for (std::size_t k = 0; k < m; ++k) {
-                    if (inside[k].y0 <= y && y <= inside[k].y1) {
-                        covered[n++] = {inside[k].x0, inside[k].x1};
-                    }
-                }
-                if (n > 1) {
-                    std::sort(covered.begin(), covered.begin() + static_cast<std::ptrdiff_t>(n));
-                }
-                const std::ptrdiff_t row = (height - 1 - y) * from.stride();
-                int x = c.x0;
-                const auto copy_to = [&](int end) { // [x, end)
-                    if (end > x) {
-                        std::copy_n(from.data() + row + x, end - x, to.data() + row + x);
-                    }
-                };
-                for (std::size_t k = 0; k < n; ++k) {
-                    copy_to(covered[k].first);
-                    x = std::max(x, covered[k].second + 1);
-                }
-                copy_to(c.x1 + 1);
-            }
-        }
-    }
-
     // order_bounds as four arrays (an empty box as one no rectangle meets), so that the boxes
     // are tested against a damaged rectangle four at a time.
     std::vector<int> bounds_x0, bounds_y0, bounds_x1, bounds_y1;
 
-    void split_bounds() {
-        const std::size_t n = order_bounds.size();
+    // order_bounds, order_entries and the four arrays from the rows' states and entries, in
+    // one pass over frame_order (which points into rows); whether any of the segments holds a
+    // raster operation.
+    bool bounds_in_order(std::span<const Segment> rows, const Snapshot& now) {
+        const std::size_t n = frame_order.size();
+        order_bounds.resize(n);
+        order_entries.resize(n);
         bounds_x0.resize(n);
         bounds_y0.resize(n);
         bounds_x1.resize(n);
         bounds_y1.resize(n);
+        bool whole = false;
         for (std::size_t k = 0; k < n; ++k) {
-            DeviceBox b = order_bounds[k];
-            if (b.empty()) {
-                b = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
-                     std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
-            }
-            bounds_x0[k] = b.x0;
-            bounds_y0[k] = b.y0;
-            bounds_x1[k] = b.x1;
-            bounds_y1[k] = b.y1;
+            const auto i = static_cast<std::size_t>(frame_order[k] - rows.data());
+            const RowCache& known = by_row[i];
+            const DeviceBox b = now.segments[i].bounds;
+            order_bounds[k] = b;
+            order_entries[k] = known.entry;
+            whole |= known.raster_operation;
+            const bool empty = b.empty();
+            bounds_x0[k] = empty ? std::numeric_limits<int>::max() : b.x0;
+            bounds_y0[k] = empty ? std::numeric_limits<int>::max() : b.y0;
+            bounds_x1[k] = empty ? std::numeric_limits<int>::min() : b.x1;
+            bounds_y1[k] = empty ? std::numeric_limits<int>::min() : b.y1;
         }
+        return whole;
     }
 
     // The segments of order whose bounds meet d (not empty), in order, and their entries. A
@@ -908,7 +842,7 @@ Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options
 Renderer::~Renderer() = default;
 
 const Framebuffer& Renderer::front() const {
-    return impl_->frame.front();
+    return impl_->picture;
 }
 const RenderStats& Renderer::last_stats() const {
     return impl_->stats;
@@ -955,15 +889,12 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     const View view = pipeline::within_frame_limit(requested);
     const int width = std::max(0, view.width);
     const int height = std::max(0, view.height);
-    if (s.frame.width() != width || s.frame.height() != height) {
-        s.frame.resize(width, height);
-        s.shown[0] = {};
-        s.shown[1] = {};
+    Framebuffer& target = s.picture;
+    if (target.width() != width || target.height() != height) {
+        target.resize(width, height);
+        s.shown = {};
     }
-    Framebuffer& target = s.frame.back();
-    // Once caught up, the back buffer shows what the front one does.
-    const bool caught_up = s.plan_catch_up();
-    const Snapshot& old = s.shown[caught_up ? 1 - s.back : s.back];
+    const Snapshot& old = s.shown;
     Snapshot& now = s.spare;
     now.valid = true;
     now.whole = false;
@@ -972,24 +903,13 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!space || width == 0 || height == 0) {
         target.clear(view.background);
         now.segments.clear();
-        std::swap(s.shown[s.back], now);
-        s.frame.swap();
-        s.back = 1 - s.back;
-        return s.frame.front();
+        std::swap(s.shown, now);
+        return target;
     }
-    bool whole = false;
     const std::span<const Segment> rows = file.segments();
     s.refresh(file, *space, view, rows, now);
     const std::span<const Segment* const> order = s.frame_order;
-    // The bounds in drawing order, from the states (order points into rows).
-    s.order_bounds.clear();
-    s.order_entries.clear();
-    for (const Segment* row : order) {
-        const auto i = static_cast<std::size_t>(row - rows.data());
-        s.order_bounds.push_back(now.segments[i].bounds);
-        s.order_entries.push_back(s.row_entries[i]);
-        whole = whole || s.by_row[i].raster_operation;
-    }
+    const bool whole = s.bounds_in_order(rows, now);
     now.whole = whole;
 
     // The damage: old and new bounds of every segment that changed, appeared or went away.
@@ -1009,9 +929,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     if (!can_patch || damaged_area * 2 > frame_area || damage.size() > 64) {
         s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
     } else {
-        if (caught_up) {
-            s.copy_catch_up(damage);
-        }
         // Each damaged rectangle: cleared, then every segment whose bounds meet it drawn again
         // in priority order, clipped to it. The segments and their line art are found first,
         // on this thread (finding line art may record it); the rectangles do not overlap
@@ -1020,7 +937,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         s.stats = RenderStats{false, 0, 0, 0, 1};
         std::vector<const Segment*>& touching = s.touching_rows;
         std::vector<Impl::CacheEntry*>& entries = s.touching_entries;
-        s.split_bounds();
         s.patches.clear();
         s.patch_rows.clear();
         s.patch_art.clear();
@@ -1044,8 +960,27 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         const auto draw_patch = [&](unsigned i) {
             const Impl::Patch& patch = s.patches[i];
             const DeviceBox& d = patch.box;
+            // The rectangle's rows lie in different pages of a frame mostly outside the cache
+            // (the damage was last drawn long ago): each row is asked for a few rows before
+            // it is cleared, so that its misses overlap the clearing of the rows before it
+            // (W7 / W6 0.116-0.118 -> 0.098-0.104 in one process, alternated).
+            constexpr int rows_ahead = 8;
+            const int columns = d.x1 - d.x0 + 1;
+            const auto prefetch_row = [&](int y) {
+                const std::uint32_t* row = pixels.row(height - 1 - y) + d.x0;
+                for (int x = 0; x < columns; x += 16) {
+                    __builtin_prefetch(row + x, 1);
+                }
+                __builtin_prefetch(row + columns - 1, 1);
+            };
+            for (int y = d.y0; y <= std::min(d.y1, d.y0 + rows_ahead - 1); ++y) {
+                prefetch_row(y);
+            }
             for (int y = d.y0; y <= d.y1; ++y) {
-                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, d.x1 - d.x0 + 1,
+                if (y + rows_ahead <= d.y1) {
+                    prefetch_row(y + rows_ahead);
+                }
+                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, columns,
                                     view.background.argb);
             }
             pipeline::draw_segments(
@@ -1065,10 +1000,8 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             }
         }
     }
-    std::swap(s.shown[s.back], now); // now: the old snapshot, to be reused
-    s.frame.swap();
-    s.back = 1 - s.back;
-    return s.frame.front();
+    std::swap(s.shown, now); // now: the old snapshot, to be reused
+    return target;
 }
 
 } // namespace df
