@@ -13,6 +13,8 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <span>
+#include <vector>
 
 using df::Point;
 
@@ -393,6 +395,61 @@ TEST_CASE("Bands cut by estimated work give the single-threaded picture, empty b
             renderer.render(file, view, actual);
             CAPTURE(i, threads);
             REQUIRE(actual == expected);
+        }
+    }
+}
+
+TEST_CASE("Bands of columns, cut where fewer segments cross, give the single-threaded picture") {
+    // Many small segments in a frame wider than high: fewer cross a column edge than a row
+    // edge, so the threads take bands of columns; some stars hold fills, some are far off or
+    // highlighted, and the frame is cut among 2, 3 and 5 threads (more than the cores).
+    const std::uint64_t seed = 20261213;
+    std::mt19937_64 rng(seed);
+    for (int trial = 0; trial < 12; ++trial) {
+        CAPTURE(seed, trial);
+        const int width = 160 + static_cast<int>(rng() % 200);
+        const int height = 40 + static_cast<int>(rng() % 80);
+        df::DisplayFile file;
+        const int segments = 80 + static_cast<int>(rng() % 200);
+        for (int s = 1; s <= segments; ++s) {
+            file.create_segment(s);
+            file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+            std::vector<Point> star;
+            const double r = 3 + static_cast<double>(rng() % 12);
+            for (int k = 0; k <= 12; ++k) {
+                const double a = 2 * 3.14159265358979 * (k % 12) / 12;
+                const double radius = k % 2 ? r : r / 2;
+                star.push_back({radius * std::cos(a), radius * std::sin(a)});
+            }
+            if (s % 7 == 0) {
+                file.set_fill(
+                    df::FillStyle::Solid,
+                    df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+                file.polygon(std::span<const Point>(star).first(12));
+            } else {
+                file.polyline(star);
+            }
+            file.close_segment();
+            const double x = static_cast<double>(rng() % static_cast<unsigned>(width + 20)) - 10;
+            const double y = static_cast<double>(rng() % static_cast<unsigned>(height + 20)) - 10;
+            file.set_transform(s, df::Transform2D::translate(x, y) *
+                                      df::Transform2D::rotate(static_cast<double>(rng() % 360)));
+            if (rng() % 10 == 0) {
+                file.set_highlighting(s, df::Highlighting::On);
+            }
+        }
+        const df::View view = view_of(width, height);
+        df::Framebuffer expected;
+        df::render(file, view, expected);
+        for (const unsigned threads : {2u, 3u, 5u}) {
+            df::Renderer renderer(df::RenderOptions{threads, df::Incremental::Off});
+            df::Framebuffer actual;
+            for (int frame = 0; frame < 2; ++frame) {
+                renderer.render(file, view, actual);
+                CAPTURE(threads, frame);
+                REQUIRE(actual == expected);
+            }
+            REQUIRE(renderer.last_stats().threads == threads);
         }
     }
 }

@@ -15,6 +15,7 @@
 #include <array>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <functional>
@@ -34,19 +35,92 @@ namespace df {
 
 namespace {
 
-// A fixed set of workers that run one job over task indices 0 … n-1; the calling thread works
-// too, so a pool of T threads has T-1 workers.
+// Waits awake until done() holds or about `limit` has passed; whether it holds. Waking a
+// sleeping thread costs tens of microseconds on a virtual machine (an interrupt to an idle
+// virtual processor), a good part of a two-thread frame (W6: ~2 ms), so a thread that expects
+// company soon waits for it awake: spinning with the processor's pause hint at first, then
+// yielding its processor to any other thread that wants it (on a busy machine, the thread it
+// waits for may be that one).
+template <class Done>
+[[gnu::noinline]] bool spin_until(Done done, std::chrono::microseconds limit) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const auto patient = std::min(limit, std::chrono::microseconds(20));
+    bool yielding = false;
+    for (unsigned i = 1;; ++i) {
+        if (done()) {
+            return true;
+        }
+        if (yielding) {
+            std::this_thread::yield();
+        } else {
+#if defined(__SSE2__)
+            _mm_pause();
+#endif
+        }
+        if (i % 32 == 0) {
+            const auto waited = Clock::now() - start;
+            if (waited > limit) {
+                return done();
+            }
+            yielding = waited > patient;
+        }
+    }
+}
+
+// A meeting point for the threads of one WorkerPool::run_on_each job: each arrives once; the
+// last to come runs `last` (say, to combine what all found), then all go on. What each wrote
+// before arriving, and what `last` wrote, is then visible to all. The others wait awake a
+// while, then asleep.
+class Meeting {
+public:
+    void reset(unsigned threads) {
+        threads_ = threads;
+        arrived_.store(0, std::memory_order_relaxed);
+    }
+    template <class Last>
+    void arrive_and_wait(Last&& last) {
+        const unsigned count = arrived_.fetch_add(1, std::memory_order_acq_rel) + 1;
+        if (count == threads_) {
+            last();
+            arrived_.store(threads_ + 1, std::memory_order_release); // all may go
+            arrived_.notify_all();
+            return;
+        }
+        const auto gone = [&] {
+            return arrived_.load(std::memory_order_acquire) > threads_;
+        };
+        if (spin_until(gone, std::chrono::microseconds(200))) {
+            return;
+        }
+        for (unsigned seen = arrived_.load(std::memory_order_acquire); seen <= threads_;
+             seen = arrived_.load(std::memory_order_acquire)) {
+            arrived_.wait(seen, std::memory_order_acquire);
+        }
+    }
+
+private:
+    unsigned threads_ = 1;
+    std::atomic<unsigned> arrived_{0};
+};
+
+// A fixed set of workers that run one job at a time: over task indices 0 … n-1 taken from a
+// shared counter (run), or once on every thread at once (run_on_each). The calling thread
+// works too, so a pool of T threads has T-1 workers. Between jobs a worker waits awake for a
+// while (spin_until) before it sleeps, and so does the caller for the workers' end of a job.
 class WorkerPool {
 public:
     explicit WorkerPool(unsigned threads) {
         for (unsigned i = 1; i < threads; ++i) {
-            workers_.emplace_back([this] { work(); });
+            workers_.emplace_back([this, i] { work(i); });
         }
     }
     ~WorkerPool() {
         {
             const std::lock_guard lock(mutex_);
             stop_ = true;
+            generation_.store(generation_.load(std::memory_order_relaxed) + 1,
+                              std::memory_order_release);
         }
         wake_.notify_all();
         for (std::thread& t : workers_) {
@@ -65,48 +139,62 @@ public:
             }
             return;
         }
+        next_.store(0, std::memory_order_relaxed);
+        run_on_each([&](unsigned) {
+            for (unsigned i = next_.fetch_add(1); i < tasks; i = next_.fetch_add(1)) {
+                job(i);
+            }
+        });
+    }
+
+    // job(t) on thread t of the pool (0: the calling thread), every thread at once, so that
+    // the job's parts may meet (Meeting) and share what each found.
+    void run_on_each(const std::function<void(unsigned)>& job) {
+        if (workers_.empty()) {
+            job(0);
+            return;
+        }
         {
             const std::lock_guard lock(mutex_);
             job_ = &job;
-            tasks_ = tasks;
-            next_.store(0);
-            busy_ = static_cast<unsigned>(workers_.size());
-            ++generation_;
+            busy_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
+            generation_.store(generation_.load(std::memory_order_relaxed) + 1,
+                              std::memory_order_release);
         }
-        wake_.notify_all();
-        take_tasks(job, tasks);
-        std::unique_lock lock(mutex_);
-        done_.wait(lock, [this] { return busy_ == 0; });
-        job_ = nullptr;
+        wake_.notify_all(); // no system call when every worker is awake
+        job(0);
+        const auto all_done = [this] {
+            return busy_.load(std::memory_order_acquire) == 0;
+        };
+        if (!spin_until(all_done, std::chrono::microseconds(300))) {
+            std::unique_lock lock(mutex_);
+            done_.wait(lock, all_done);
+        }
     }
 
 private:
-    void take_tasks(const std::function<void(unsigned)>& job, unsigned tasks) {
-        for (unsigned i = next_.fetch_add(1); i < tasks; i = next_.fetch_add(1)) {
-            job(i);
-        }
-    }
-    void work() {
+    void work(unsigned index) {
         std::uint64_t seen = 0;
         for (;;) {
+            spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; },
+                       std::chrono::microseconds(300));
             const std::function<void(unsigned)>* job = nullptr;
-            unsigned tasks = 0;
             {
                 std::unique_lock lock(mutex_);
-                wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+                wake_.wait(lock,
+                           [&] { return generation_.load(std::memory_order_relaxed) != seen; });
                 if (stop_) {
                     return;
                 }
-                seen = generation_;
+                seen = generation_.load(std::memory_order_relaxed);
                 job = job_;
-                tasks = tasks_;
             }
-            take_tasks(*job, tasks);
-            {
+            (*job)(index);
+            if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+                // Under the lock, so that a caller between its test and its wait is woken.
                 const std::lock_guard lock(mutex_);
-                --busy_;
+                done_.notify_one();
             }
-            done_.notify_one();
         }
     }
 
@@ -115,10 +203,9 @@ private:
     std::condition_variable wake_;
     std::condition_variable done_;
     const std::function<void(unsigned)>* job_ = nullptr;
-    unsigned tasks_ = 0;
     std::atomic<unsigned> next_{0};
-    unsigned busy_ = 0;
-    std::uint64_t generation_ = 0;
+    std::atomic<unsigned> busy_{0};
+    std::atomic<std::uint64_t> generation_{0};
     bool stop_ = false;
 };
 
@@ -541,55 +628,116 @@ struct Renderer::Impl {
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> stale;
 
-    // A full redraw. In parallel, the frame is cut into bands of about equal estimated work
-    // and each band draws only the segments whose bounds meet it (`bounds` runs parallel to
-    // `order`; conservative bounds will do); the threads take the bands from a shared counter.
+    // A full redraw. In parallel, every thread of the pool draws one band of rows, the bands
+    // cut by estimated work, each drawing only the segments whose bounds meet it (`bounds` runs
+    // parallel to `order`; conservative bounds will do).
     void draw_full(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
                    std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
                    PixelView target, bool parallel) {
-        // One thread draws the frame in bands of recorded geometry (draw_segments_banded: each
-        // segment walked once, each band cleared and drawn while it stays in the cache). Cutting
-        // the display file itself into bands was measured slower on W6 (3.2 ms whole, 3.9 ms in
-        // 4 bands, 5.9 ms in 16: a star crossing a band edge is walked again).
         if (!parallel || pool.threads() <= 1) {
-            stats.threads = 1;
-            pipeline::draw_segments_banded(file, view.background, space, order, target,
-                                           DeviceBox{0, 0, target.width - 1, target.height - 1});
-            stats.full = true;
-            stats.damaged_rects = 0;
-            stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
-            stats.segments_drawn = order.size();
+            draw_whole(file, view, space, order, target);
             return;
         }
-        const unsigned bands = pool.threads() * bands_per_thread;
+        draw_in_bands(file, view, space, order, bounds, target, Bounding::Given);
+    }
+
+    // One thread draws the frame in bands of recorded geometry (draw_segments_banded: each
+    // segment walked once, each band cleared and drawn while it stays in the cache). Cutting
+    // the display file itself into bands was measured slower on W6 (3.2 ms whole, 3.9 ms in
+    // 4 bands, 5.9 ms in 16: a star crossing a band edge is walked again).
+    void draw_whole(const DisplayFile& file, const View& view, const pipeline::DeviceSpace& space,
+                    std::span<const Segment* const> order, PixelView target) {
+        stats.threads = 1;
+        pipeline::draw_segments_banded(file, view.background, space, order, target,
+                                       DeviceBox{0, 0, target.width - 1, target.height - 1});
+        stats.full = true;
+        stats.damaged_rects = 0;
+        stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
+        stats.segments_drawn = order.size();
+    }
+
+    // Given: the bounds are draw_in_bands' `bounds`; Conservative: it finds them itself
+    // (bound_range, into order_bounds; find_entries must have run).
+    enum class Bounding : std::uint8_t { Given, Conservative };
+
+    // draw_full on the pool's threads as one job (one wake-up of the workers a frame): thread t
+    // bounds its share of the segments (Conservative) and adds their estimated work to its own
+    // histogram of rows; once all have (a Meeting, whose last comer cuts the bands from the
+    // histograms), each draws its band, the segments whose bounds meet it in order. A segment
+    // holding a raster operation makes thread 0 draw the frame whole, alone.
+    //
+    // W6 on two threads, instructions a frame (callgrind): the bounds, the cut and the wake-ups
+    // of a job for the bounds and another for the bands were the frame's serial part before.
+    void draw_in_bands(const DisplayFile& file, const View& view,
+                       const pipeline::DeviceSpace& space, std::span<const Segment* const> order,
+                       std::span<const DeviceBox> given, PixelView target, Bounding bounding) {
+        const unsigned bands = pool.threads();
         const int height = target.height;
-        stats.threads = pool.threads();
+        const std::size_t n = order.size();
+        const std::span<const DeviceBox> bounds =
+            bounding == Bounding::Given ? given : std::span<const DeviceBox>(order_bounds);
         band_orders.resize(bands);
-        cut_bands(order, bounds, height, bands);
+        band_work.resize(bands);
+        band_whole.assign(bands, 0);
+        meeting.reset(bands);
         std::atomic<std::size_t> walks{0};
-        pool.run(bands, [&](unsigned band) {
-            // Device rows [y0, y1] of this band; memory rows are filled with the background.
-            const int y0 = band_edges[band];
-            const int y1 = band_edges[band + 1] - 1;
+        pool.run_on_each([&](unsigned band) {
+            const std::size_t first = n * band / bands;
+            const std::size_t last = n * (band + 1) / bands;
+            if (bounding == Bounding::Conservative) {
+                band_whole[band] = bound_range(file, space, view, order, first, last) ? 1 : 0;
+            }
+            add_work(order, bounds, first, last, target.width, height, band_work[band]);
+            meeting.arrive_and_wait([&] { cut_bands(target.width, height, bands); });
+            if (std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; })) {
+                if (band == 0) {
+                    pipeline::draw_segments_banded(
+                        file, view.background, space, order, target,
+                        DeviceBox{0, 0, target.width - 1, target.height - 1});
+                    walks += n;
+                }
+                return;
+            }
+            // The device rows (or columns) [from, to] of this band, filled with the background.
+            const int from = band_edges[band];
+            const int to = band_edges[band + 1] - 1;
             std::vector<const Segment*>& mine = band_orders[band];
             mine.clear();
-            for (std::size_t i = 0; i < order.size(); ++i) {
-                if (bounds[i].y1 >= y0 && bounds[i].y0 <= y1 && !bounds[i].empty()) {
-                    mine.push_back(order[i]);
+            if (band_columns) {
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (bounds[i].x1 >= from && bounds[i].x0 <= to && !bounds[i].empty()) {
+                        mine.push_back(order[i]);
+                    }
+                }
+            } else {
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (bounds[i].y1 >= from && bounds[i].y0 <= to && !bounds[i].empty()) {
+                        mine.push_back(order[i]);
+                    }
                 }
             }
             // Each thread's band is drawn as one thread draws a frame: in bands of recorded
             // geometry that stay in its core's cache when the picture is fill-heavy (W5r on two
             // threads 3.1-3.4 us a rectangle with the band drawn whole, as with one thread).
-            pipeline::BandedDraw rows;
-            rows.first_row = y0;
-            rows.last_row = y1;
-            if (y0 <= y1) {
-                pipeline::draw_segments_banded(file, view.background, space, mine, target,
-                                               DeviceBox{0, y0, target.width - 1, y1}, rows);
+            pipeline::BandedDraw part;
+            DeviceBox pixels{0, from, target.width - 1, to};
+            if (band_columns) {
+                part.first_column = from;
+                part.last_column = to;
+                pixels = {from, 0, to, height - 1};
+            } else {
+                part.first_row = from;
+                part.last_row = to;
+            }
+            if (from <= to) {
+                pipeline::draw_segments_banded(file, view.background, space, mine, target, pixels,
+                                               part);
             }
             walks += mine.size();
         });
+        const bool whole =
+            std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; });
+        stats.threads = whole ? 1 : bands;
         stats.full = true;
         stats.damaged_rects = 0;
         stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
@@ -601,60 +749,137 @@ struct Renderer::Impl {
     // threads, instructions of both threads per frame (callgrind; one thread: 12.6 M): 13.9 M
     // with 1 band per thread, 15.6 M with 2, 19.0 M with 4 (the bands used to be 4 per thread,
     // cut evenly, taken from a shared counter to even out uneven bands).
-    static constexpr unsigned bands_per_thread = 1;
     std::vector<std::vector<const Segment*>> band_orders;
-    std::vector<int> band_edges; // band b is device rows [band_edges[b], band_edges[b + 1])
-    std::vector<double> row_work;
+    // Band b is device rows [band_edges[b], band_edges[b + 1]), or columns with band_columns.
+    std::vector<int> band_edges;
+    bool band_columns = false;
+    // Per band's thread, what its share of the segments holds, by bins of rows and of columns:
+    // their estimated work and the work of walking them again in a second band (Along::edge),
+    // each as differences (bin k's value is the sum of entries 0 … k), and their total work.
+    struct Along {
+        std::vector<double> work;
+        std::vector<double> edge; // entry k: of those across the edge between bins k-1 and k
+        double total = 0.0;
+    };
+    struct BandWork {
+        Along rows;
+        Along columns;
+    };
+    std::vector<BandWork> band_work;
+    std::vector<char> band_whole; // per band's thread: whether its share holds a raster operation
+    Meeting meeting;
+    static constexpr int bin_rows = 8;
+    static constexpr int bin_columns = 16; // 64 bytes
 
-    // Cuts the rows into bands of about equal estimated work, so that few bands (each band
-    // edge costs a second walk of the segments across it and clipped lines) still keep the
-    // threads equally busy. A segment's work (its instructions and points) is spread evenly
-    // over the rows of its bounds, on top of a floor for clearing the rows.
-    void cut_bands(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
-                   int height, unsigned bands) {
-        band_edges.assign(bands + 1, height);
-        band_edges[0] = 0;
-        constexpr int bin_rows = 8;
-        const int bins = (height + bin_rows - 1) / bin_rows;
+    static void spread(Along& along, int from, int to, double work, double again) {
+        const double per_bin = work / (to - from + 1);
+        along.work[static_cast<std::size_t>(from)] += per_bin;
+        along.work[static_cast<std::size_t>(to) + 1] -= per_bin;
+        along.edge[static_cast<std::size_t>(from) + 1] += again;
+        along.edge[static_cast<std::size_t>(to) + 1] -= again;
+        along.total += work;
+    }
+
+    // Adds the estimated work of order[first, last) to work (see BandWork): a segment's work
+    // (its instructions and points, and its box's pixels for fills) spread evenly over the rows
+    // and over the columns of its bounds. Walking it again costs the instructions and points;
+    // across a column edge its box's rows too (a fill's rows are all met again, where a row
+    // edge splits them).
+    static void add_work(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
+                         std::size_t first, std::size_t last, int width, int height,
+                         BandWork& work) {
+        const auto start = [](Along& along, int bins) {
+            along.work.assign(static_cast<std::size_t>(bins) + 1, 0.0);
+            along.edge.assign(static_cast<std::size_t>(bins) + 1, 0.0);
+            along.total = 0.0;
+        };
+        start(work.rows, (height + bin_rows - 1) / bin_rows);
+        start(work.columns, (width + bin_columns - 1) / bin_columns);
+        for (std::size_t i = first; i < last; ++i) {
+            const DeviceBox& box = bounds[i];
+            if (box.empty() || box.y1 < 0 || box.y0 >= height || box.x1 < 0 || box.x0 >= width) {
+                continue;
+            }
+            const double walk = 1.0 + static_cast<double>(order[i]->size) +
+                                0.5 * static_cast<double>(order[i]->values_size);
+            const double pixels = static_cast<double>(area(box)) / 4096.0; // 64x64: a point
+            spread(work.rows, std::clamp(box.y0, 0, height - 1) / bin_rows,
+                   std::clamp(box.y1, 0, height - 1) / bin_rows, walk + pixels, walk);
+            spread(work.columns, std::clamp(box.x0, 0, width - 1) / bin_columns,
+                   std::clamp(box.x1, 0, width - 1) / bin_columns, walk + pixels,
+                   walk + 4.0 * pixels);
+        }
+    }
+
+    // Cuts the rows (or the columns) of the frame into `bands` bands of about equal estimated
+    // work (band_work of every band's thread), so that few bands still keep the threads equally
+    // busy; on top of the segments' work, a floor for clearing the pixels. Columns where their
+    // edges cut less work: W6's stars are as wide as high, the frame wider than high, so about
+    // 84 cross the middle column where 121 cross the middle row (their conservative boxes).
+    void cut_bands(int width, int height, unsigned bands) {
+        double rows_again = 0.0;
+        double columns_again = 0.0;
+        std::vector<int>& by_rows = band_edges;
+        cut_along(&BandWork::rows, height, bin_rows, bands, by_rows, rows_again);
+        column_edges.assign(bands + 1, width);
+        cut_along(&BandWork::columns, width, bin_columns, bands, column_edges, columns_again);
+        band_columns = columns_again < rows_again;
+        if (band_columns) {
+            band_edges.swap(column_edges);
+        }
+    }
+    std::vector<int> column_edges;
+
+    // cut_bands along one direction of `size` pixels in bins of `bin` (the Along of each
+    // BandWork), into edges; `again`: the work of the segments across the edges.
+    void cut_along(Along BandWork::*along, int size, int bin, unsigned bands,
+                   std::vector<int>& edges, double& again) const {
+        edges.assign(bands + 1, size);
+        edges[0] = 0;
+        again = 0.0;
+        const int bins = (size + bin - 1) / bin;
         if (bands < 2 || bins < 1) {
             for (unsigned b = 0; b <= bands; ++b) {
-                band_edges[b] = static_cast<int>(static_cast<long long>(height) * b / bands);
+                edges[b] = static_cast<int>(static_cast<long long>(size) * b / bands);
             }
             return;
         }
-        row_work.assign(static_cast<std::size_t>(bins) + 1, 0.0); // differences, then work
         double total = 0.0;
-        for (std::size_t i = 0; i < order.size(); ++i) {
-            const DeviceBox& box = bounds[i];
-            const int first = std::clamp(box.y0, 0, height - 1) / bin_rows;
-            const int last = std::clamp(box.y1, 0, height - 1) / bin_rows;
-            if (box.empty() || box.y1 < 0 || box.y0 >= height) {
-                continue;
-            }
-            // Instructions, points, and pixels for fills (a 64x64 box counts as a point).
-            const double work = 1.0 + static_cast<double>(order[i]->size) +
-                                0.5 * static_cast<double>(order[i]->values_size) +
-                                static_cast<double>(area(box)) / 4096.0;
-            const double per_bin = work / (last - first + 1);
-            row_work[static_cast<std::size_t>(first)] += per_bin;
-            row_work[static_cast<std::size_t>(last) + 1] -= per_bin;
-            total += work;
+        for (const BandWork& work : band_work) {
+            total += (work.*along).total;
         }
         const double floor = 0.25 * (total > 0.0 ? total : 1.0) / bins;
+        // The work of bin k: the running sum of the differences, plus the floor.
+        const auto bin_work = [&](int k, double& density) {
+            for (const BandWork& work : band_work) {
+                density += (work.*along).work[static_cast<std::size_t>(k)];
+            }
+            return density + floor;
+        };
         double running = 0.0;
         double density = 0.0;
         for (int k = 0; k < bins; ++k) {
-            density += row_work[static_cast<std::size_t>(k)];
-            row_work[static_cast<std::size_t>(k)] = density + floor;
-            running += density + floor;
+            running += bin_work(k, density);
         }
         // Band b ends at the first bin where the running work passes b / bands of it all.
         double sum = 0.0;
+        double across = 0.0; // the work across the edge before bin k
+        density = 0.0;
         unsigned b = 1;
         for (int k = 0; k < bins && b < bands; ++k) {
-            sum += row_work[static_cast<std::size_t>(k)];
+            for (const BandWork& work : band_work) {
+                across += (work.*along).edge[static_cast<std::size_t>(k)];
+            }
+            sum += bin_work(k, density);
             while (b < bands && sum >= running * b / bands) {
-                band_edges[b++] = std::min(height, (k + 1) * bin_rows);
+                edges[b++] = std::min(size, (k + 1) * bin);
+                if (k + 1 < bins) {
+                    double next = across;
+                    for (const BandWork& work : band_work) {
+                        next += (work.*along).edge[static_cast<std::size_t>(k) + 1];
+                    }
+                    again += next;
+                }
             }
         }
     }
@@ -842,14 +1067,11 @@ struct Renderer::Impl {
 
     // Conservative bounds of the segments in order (each from its cached content box under
     // its transform: no walk, which is what a full frame of moving segments would otherwise
-    // pay per segment before drawing), for culling them from bands; and whether any holds a
-    // raster operation. A segment whose box cannot be bounded that way is walked.
-    //
-    // The map's entries are found on this thread (that may insert them); the boxes of a display
-    // file of many segments are then computed on the pool's threads, each segment's in its own
-    // entry (this is the serial part of a full frame on several threads).
-    bool conservative_in_order(const DisplayFile& file, const pipeline::DeviceSpace& space,
-                               const View& view, std::span<const Segment* const> order) {
+    // pay per segment before drawing), for culling them from bands. The map's entries are
+    // found first, on this thread (that may insert them): find_entries; then bound_range on
+    // any thread, each segment's in its own entry.
+    void find_entries(const DisplayFile& file, const View& view,
+                      std::span<const Segment* const> order) {
         use_view(view);
         forget_deleted(file);
         const std::size_t n = order.size();
@@ -864,44 +1086,35 @@ struct Renderer::Impl {
             const Segment& row = *order[i];
             order_entries[i] = known_at(static_cast<std::size_t>(&row - rows.data()), row).entry;
         }
-        // Bounds of order[first, last); whether any of them holds a raster operation.
-        const auto bound = [&](std::size_t first, std::size_t last) {
-            bool whole = false;
-            for (std::size_t i = first; i < last; ++i) {
-                const Segment& row = *order[i];
-                CacheEntry& e = *order_entries[i];
-                const pipeline::ContentBox& contents = contents_of(e, file, row);
-                whole = whole || contents.raster_operation;
-                const auto b = pipeline::conservative_bounds(
-                    contents, space.window_to_device * row.attributes.transform, space);
-                if (!b) {
-                    if (e.revision != row.revision || !e.exact) {
-                        fill(e, file, space, view, row);
-                    }
-                    order_bounds[i] = to_box(e.bounds);
-                    continue;
-                }
-                DeviceBox box = to_box(*b);
-                if (row.attributes.highlighting == Highlighting::On && !box.empty()) {
-                    box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
-                }
-                order_bounds[i] = box;
-            }
-            return whole;
-        };
-        const unsigned threads = pool.threads();
-        if (threads < 2 || n < parallel_bounds) {
-            return bound(0, n);
-        }
-        std::array<bool, 64> whole_part{};
-        const unsigned tasks = std::min<unsigned>(threads, whole_part.size());
-        pool.run(tasks, [&](unsigned task) {
-            whole_part[task] = bound(n * task / tasks, n * (task + 1) / tasks);
-        });
-        return std::any_of(whole_part.begin(), whole_part.begin() + tasks,
-                           [](bool whole) { return whole; });
     }
-    static constexpr std::size_t parallel_bounds = 512; // segments
+
+    // The bounds of order[first, last) into order_bounds; whether any of them holds a raster
+    // operation. A segment whose box cannot be bounded without a walk is walked.
+    bool bound_range(const DisplayFile& file, const pipeline::DeviceSpace& space, const View& view,
+                     std::span<const Segment* const> order, std::size_t first, std::size_t last) {
+        bool whole = false;
+        for (std::size_t i = first; i < last; ++i) {
+            const Segment& row = *order[i];
+            CacheEntry& e = *order_entries[i];
+            const pipeline::ContentBox& contents = contents_of(e, file, row);
+            whole = whole || contents.raster_operation;
+            const auto b = pipeline::conservative_bounds(
+                contents, space.window_to_device * row.attributes.transform, space);
+            if (!b) {
+                if (e.revision != row.revision || !e.exact) {
+                    fill(e, file, space, view, row);
+                }
+                order_bounds[i] = to_box(e.bounds);
+                continue;
+            }
+            DeviceBox box = to_box(*b);
+            if (row.attributes.highlighting == Highlighting::On && !box.empty()) {
+                box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
+            }
+            order_bounds[i] = box;
+        }
+        return whole;
+    }
 };
 
 Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options)) {}
@@ -934,11 +1147,11 @@ void Renderer::render(const DisplayFile& file, const View& requested, Framebuffe
     if (s.pool.threads() == 1) {
         // One thread needs no segment bounds (its bands come from the recorded geometry):
         // skipping them saves a walk of every changed segment.
-        s.draw_full(file, view, *space, order, {}, target.view(), false);
+        s.draw_whole(file, view, *space, order, target.view());
         return;
     }
-    const bool whole = s.conservative_in_order(file, *space, view, order);
-    s.draw_full(file, view, *space, order, s.order_bounds, target.view(), !whole);
+    s.find_entries(file, view, order);
+    s.draw_in_bands(file, view, *space, order, {}, target.view(), Impl::Bounding::Conservative);
 }
 
 DeviceBounds Renderer::bounds(const DisplayFile& file, const View& view, SegmentName name) {
