@@ -17,6 +17,7 @@
 #include <bit>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -688,7 +689,7 @@ struct Renderer::Impl {
                 band_whole[band] = bound_range(file, space, view, order, first, last) ? 1 : 0;
             }
             add_work(order, bounds, first, last, target.width, height, band_work[band]);
-            meeting.arrive_and_wait([&] { cut_bands(target.width, height, bands); });
+            meeting.arrive_and_wait([&] { cut_bands(target.width, height, bands, target.pixels); });
             if (std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; })) {
                 if (band == 0) {
                     pipeline::draw_segments_banded(
@@ -816,7 +817,7 @@ struct Renderer::Impl {
     // busy; on top of the segments' work, a floor for clearing the pixels. Columns where their
     // edges cut less work: W6's stars are as wide as high, the frame wider than high, so about
     // 84 cross the middle column where 121 cross the middle row (their conservative boxes).
-    void cut_bands(int width, int height, unsigned bands) {
+    void cut_bands(int width, int height, unsigned bands, const std::uint32_t* pixels) {
         double rows_again = 0.0;
         double columns_again = 0.0;
         std::vector<int>& by_rows = band_edges;
@@ -826,6 +827,16 @@ struct Renderer::Impl {
         band_columns = columns_again < rows_again;
         if (band_columns) {
             band_edges.swap(column_edges);
+            // Each edge on the start of a 64-byte line of the rows (of the first row: all rows
+            // of a frame 16 pixels wide or a multiple of that), so that the two threads never
+            // write one line, as their clears of the same rows at the same time would.
+            const auto past_line = static_cast<int>(reinterpret_cast<std::uintptr_t>(pixels) /
+                                                    sizeof(std::uint32_t) % bin_columns);
+            for (unsigned b = 1; b < bands; ++b) {
+                const int off = (past_line + band_edges[b]) % bin_columns;
+                const int at = band_edges[b] - off + (off >= bin_columns / 2 ? bin_columns : 0);
+                band_edges[b] = std::clamp(at, band_edges[b - 1], width);
+            }
         }
     }
     std::vector<int> column_edges;
@@ -870,16 +881,23 @@ struct Renderer::Impl {
             for (const BandWork& work : band_work) {
                 across += (work.*along).edge[static_cast<std::size_t>(k)];
             }
-            sum += bin_work(k, density);
+            const double here = bin_work(k, density);
+            sum += here;
             while (b < bands && sum >= running * b / bands) {
-                edges[b++] = std::min(size, (k + 1) * bin);
-                if (k + 1 < bins) {
-                    double next = across;
+                // Within the bin, where its work (taken as even) reaches the share: a band edge
+                // at the bin's end would give the band below it up to a bin too much (W6 in
+                // rows: the lower band's thread 6.01 M instructions, the upper's 5.88 M).
+                const double part = std::clamp(1.0 - (sum - running * b / bands) / here, 0.0, 1.0);
+                const int at = k * bin + static_cast<int>(std::lround(part * bin));
+                edges[b++] = std::min(size, at);
+                // The work across the edge: that across the nearer end of the bin.
+                double next = across;
+                if (part >= 0.5) {
                     for (const BandWork& work : band_work) {
                         next += (work.*along).edge[static_cast<std::size_t>(k) + 1];
                     }
-                    again += next;
                 }
+                again += next;
             }
         }
     }
