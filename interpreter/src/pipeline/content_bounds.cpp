@@ -126,17 +126,19 @@ std::optional<DeviceBounds> conservative_bounds(const ContentBox& contents,
     if (contents.empty()) {
         return DeviceBounds{};
     }
+    // The box of the four mapped corners, as the mapped centre ± the reach of the half extents
+    // (|a|·hx + |b|·hy across, |d|·hx + |e|·hy up): the same box up to rounding, in a third of
+    // the instructions (W6: 1,000 a frame).
     const Transform2D& m = to_device;
-    const Point corners[4] = {
-        m.apply({contents.x0, contents.y0}), m.apply({contents.x1, contents.y0}),
-        m.apply({contents.x0, contents.y1}), m.apply({contents.x1, contents.y1})};
-    double x0 = corners[0].x, x1 = corners[0].x, y0 = corners[0].y, y1 = corners[0].y;
-    for (const Point& p : corners) {
-        x0 = std::min(x0, p.x);
-        x1 = std::max(x1, p.x);
-        y0 = std::min(y0, p.y);
-        y1 = std::max(y1, p.y);
-    }
+    const double hx = contents.x1 / 2 - contents.x0 / 2;
+    const double hy = contents.y1 / 2 - contents.y0 / 2;
+    const Point c = m.apply({contents.x0 / 2 + contents.x1 / 2, contents.y0 / 2 + contents.y1 / 2});
+    const double reach_x = std::fabs(m.a()) * hx + std::fabs(m.b()) * hy;
+    const double reach_y = std::fabs(m.d()) * hx + std::fabs(m.e()) * hy;
+    const double x0 = c.x - reach_x;
+    const double x1 = c.x + reach_x;
+    const double y0 = c.y - reach_y;
+    const double y1 = c.y + reach_y;
     // The rounding of a mapped point (a·x + b·y + c, a few operations) and of the world points
     // themselves is a few units of 2^-53 of the terms' magnitudes; 2^-40 of them is far more.
     const double wx = std::max(std::fabs(contents.x0), std::fabs(contents.x1));
@@ -152,10 +154,15 @@ std::optional<DeviceBounds> conservative_bounds(const ContentBox& contents,
     if (!in_range) { // NaN fails too
         return std::nullopt;
     }
-    const long long px0 = static_cast<long long>(std::floor(x0 - slack_x)) - contents.pad;
-    const long long py0 = static_cast<long long>(std::floor(y0 - slack_y)) - contents.pad;
-    const long long px1 = static_cast<long long>(std::floor(x1 + slack_x)) + contents.pad;
-    const long long py1 = static_cast<long long>(std::floor(y1 + slack_y)) + contents.pad;
+    // In range, floor as truncation and a step down (no library call).
+    const auto floor_of = [](double v) {
+        const auto t = static_cast<long long>(v);
+        return static_cast<double>(t) > v ? t - 1 : t;
+    };
+    const long long px0 = floor_of(x0 - slack_x) - contents.pad;
+    const long long py0 = floor_of(y0 - slack_y) - contents.pad;
+    const long long px1 = floor_of(x1 + slack_x) + contents.pad;
+    const long long py1 = floor_of(y1 + slack_y) + contents.pad;
     const DeviceBounds b{static_cast<int>(std::max<long long>(px0, clip.x0)),
                          static_cast<int>(std::max<long long>(py0, clip.y0)),
                          static_cast<int>(std::min<long long>(px1, clip.x1)),
