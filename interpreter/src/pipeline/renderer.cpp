@@ -546,8 +546,21 @@ struct Renderer::Impl {
         // come without a walk. A few are bounded exactly, for a tight damage; so are the
         // segments left with loose bounds that stayed as they were.
         if (changed.size() >= 64) {
-            for (const auto& [row, e] : changed) {
-                fill_loosely(*e, file, space, view, *row);
+            // On the pool's threads when there are many (each entry its own): an animation
+            // moving W6's 1,000 stars spent ~0.3 M instructions a frame here before its bands.
+            const unsigned tasks = pool.threads();
+            if (tasks > 1 && changed.size() >= parallel_loose) {
+                pool.run(tasks, [&](unsigned task) {
+                    const std::size_t first = changed.size() * task / tasks;
+                    const std::size_t last = changed.size() * (task + 1) / tasks;
+                    for (std::size_t i = first; i < last; ++i) {
+                        fill_loosely(*changed[i].second, file, space, view, *changed[i].first);
+                    }
+                });
+            } else {
+                for (const auto& [row, e] : changed) {
+                    fill_loosely(*e, file, space, view, *row);
+                }
             }
         } else {
             stale.insert(stale.end(), changed.begin(), changed.end());
@@ -593,7 +606,8 @@ struct Renderer::Impl {
         by_row.clear(); // it points at entries
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
-    std::vector<std::size_t> changed_rows; // the rows of changed and stale
+    static constexpr std::size_t parallel_loose = 512; // segments
+    std::vector<std::size_t> changed_rows;             // the rows of changed and stale
     std::vector<CacheEntry*> row_entries;
     // The cache entry of each row position's name the last time (node pointers of the map
     // stay valid until it is cleared), with a copy of what render_frame reads of it, so that a
