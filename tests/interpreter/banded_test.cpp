@@ -257,9 +257,9 @@ TEST_CASE("A picture drawn in bands of recorded geometry equals the picture draw
     }
 }
 
-TEST_CASE("Bands of a range of rows (and of columns) draw those pixels as the whole picture has "
-          "them and leave the others alone") {
-    // One thread's share of a frame drawn on several (the Renderer's bands of rows or columns).
+TEST_CASE("Bands of a range of rows draw those rows as the whole picture has them and leave "
+          "the other rows alone") {
+    // One thread's share of a frame drawn on several (the Renderer's bands).
     const std::uint64_t seed = 20261214;
     std::mt19937_64 rng(seed);
     int compared = 0;
@@ -287,17 +287,7 @@ TEST_CASE("Bands of a range of rows (and of columns) draw those pixels as the wh
         how.last_row = how.first_row + static_cast<int>(rng() % static_cast<unsigned>(height));
         how.band_rows = 1 + static_cast<int>(rng() % 24);
         how.banding = rng() % 2 ? df::pipeline::Banding::Always : df::pipeline::Banding::Auto;
-        if (trial % 2 == 0) { // a band of columns, of every row or of some
-            how.first_column = static_cast<int>(rng() % static_cast<unsigned>(width));
-            how.last_column =
-                how.first_column + static_cast<int>(rng() % static_cast<unsigned>(width));
-            if (trial % 4 == 0) {
-                how.first_row = 0;
-                how.last_row = -1;
-            }
-        }
-        CAPTURE(width, height, how.first_row, how.last_row, how.band_rows, how.first_column,
-                how.last_column);
+        CAPTURE(width, height, how.first_row, how.last_row, how.band_rows);
         const df::Color garbage{0x12345678};
         df::Framebuffer frame(width, height, garbage);
         const auto space = df::pipeline::device_space(view);
@@ -306,12 +296,9 @@ TEST_CASE("Bands of a range of rows (and of columns) draw those pixels as the wh
         df::pipeline::draw_segments_banded(file, view.background, *space, order, frame.view(),
                                            space->clip_pixels, how);
         std::size_t wrong = 0;
-        const int last_row = how.last_row < 0 ? height - 1 : how.last_row;
-        const int last_column = how.last_column < 0 ? width - 1 : how.last_column;
         for (int y = 0; y < height; ++y) { // device row y is memory row height - 1 - y
+            const bool drawn = y >= how.first_row && y <= how.last_row;
             for (int x = 0; x < width; ++x) {
-                const bool drawn = y >= how.first_row && y <= last_row && x >= how.first_column &&
-                                   x <= last_column;
                 const std::uint32_t got = frame.at(x, height - 1 - y);
                 wrong += got != (drawn ? expected.at(x, height - 1 - y) : garbage.argb);
             }

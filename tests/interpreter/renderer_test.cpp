@@ -399,10 +399,10 @@ TEST_CASE("Bands cut by estimated work give the single-threaded picture, empty b
     }
 }
 
-TEST_CASE("Bands of columns, cut where fewer segments cross, give the single-threaded picture") {
-    // Many small segments in a frame wider than high: fewer cross a column edge than a row
-    // edge, so the threads take bands of columns; some stars hold fills, some are far off or
-    // highlighted, and the frame is cut among 2, 3 and 5 threads (more than the cores).
+TEST_CASE("Many small segments cut among several threads give the single-threaded picture") {
+    // One job a frame: each thread bounds its share of the segments, the last to meet the
+    // others cuts the bands. Small stars, some holding fills, some far off or highlighted, in
+    // frames cut among 2, 3 and 5 threads (more than the cores), two frames each.
     const std::uint64_t seed = 20261213;
     std::mt19937_64 rng(seed);
     for (int trial = 0; trial < 12; ++trial) {

@@ -73,10 +73,6 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
     first_row_ = std::max(0, how_.first_row);
     last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
     band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
-    first_column_ = std::clamp(how_.first_column, 0, frame.width);
-    const int last_column =
-        how_.last_column < 0 ? frame.width - 1 : std::min(how_.last_column, frame.width - 1);
-    columns_ = std::max(0, last_column - first_column_ + 1);
     bands_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
@@ -268,7 +264,7 @@ void BandedSink::probe_done() {
         // of the frame's instructions when the probe's stars were replayed by bands).
         if (!cleared_) {
             for (int r = frame_.height - 1 - last_row_; r <= frame_.height - 1 - first_row_; ++r) {
-                raster::fill_pixels(frame_.row(r) + first_column_, columns_, background_.argb);
+                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
             }
             cleared_ = true;
         }
@@ -297,7 +293,7 @@ void BandedSink::flush() {
         const int y1 = std::min(last_row_, y0 + rows - 1);
         if (!cleared_) {
             for (int r = frame_.height - 1 - y1; r <= frame_.height - 1 - y0; ++r) {
-                raster::fill_pixels(frame_.row(r) + first_column_, columns_, background_.argb);
+                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
             }
         }
         std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];

@@ -109,8 +109,8 @@ class BandedSink {
 public:
     // frame: the picture (device row y is memory row frame.height-1-y); clip: the pixels that
     // may be written (inside frame); clip_rect: the whole clip region in device coordinates
-    // (polygons are clipped to it whatever part is drawn). Every row of frame (how's rows, and
-    // of them how's columns) is filled with background before anything is drawn on it.
+    // (polygons are clipped to it whatever part is drawn). Every row of frame is filled with
+    // background before anything is drawn on it.
     BandedSink(PixelView frame, const raster::DeviceBox& clip, const clip::ClipRect& clip_rect,
                Color background, const BandedDraw& how);
     ~BandedSink();
@@ -275,8 +275,6 @@ private:
     BandedDraw how_;
     int first_row_ = 0; // the device rows cleared and drawn
     int last_row_ = -1;
-    int first_column_ = 0; // and their columns cleared
-    int columns_ = 0;
     int band_count_ = 1;
     bool cleared_ = false;
     bool direct_ = false;

@@ -51,16 +51,11 @@ struct BandedDraw {
     // row of the frame.
     int first_row = 0;
     int last_row = -1;
-    // Of those rows, the device columns [first_column, last_column] only (one thread's band of
-    // columns); last_column < 0: every column.
-    int first_column = 0;
-    int last_column = -1;
 };
 
-// A whole picture (or the rows how.first_row … how.last_row of it, and of those the columns
-// how.first_column … how.last_column) on one thread: every row of frame (of those rows and
-// columns) is filled with background, then the segments are drawn as
-// draw_segments(file, background, space, order, frame, pixels ∩ those pixels) draws them, the
+// A whole picture (or the rows how.first_row … how.last_row of it) on one thread: every row
+// of frame (of those rows) is filled with background, then the segments are drawn as
+// draw_segments(file, background, space, order, frame, pixels ∩ those rows) draws them, the
 // same pixels, but in horizontal bands of how.band_rows rows, each cleared and drawn while it
 // stays in the core's cache (see banded_sink.hpp).
 void draw_segments_banded(const DisplayFile& file, Color background, const DeviceSpace& space,

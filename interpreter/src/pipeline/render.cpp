@@ -92,15 +92,9 @@ void draw_segments_banded(const DisplayFile& file, Color background, const Devic
     if (first_row > last_row) {
         return;
     }
-    const int first_column = std::max(0, how.first_column);
-    const int last_column =
-        how.last_column < 0 ? frame.width - 1 : std::min(how.last_column, frame.width - 1);
-    if (first_column > last_column) {
-        return;
-    }
     const raster::DeviceBox clip =
         intersect(intersect(pixels, space.clip_pixels),
-                  raster::DeviceBox{first_column, first_row, last_column, last_row});
+                  raster::DeviceBox{0, first_row, frame.width - 1, last_row});
     BandedSink sink(frame, clip, space.clip_rect, background, how);
     if (!clip.empty()) {
         // Once the probe has sent the picture to the direct path, the walk goes straight into the

@@ -702,8 +702,8 @@ struct Renderer::Impl {
             if (bounding == Bounding::Conservative) {
                 band_whole[band] = bound_range(file, space, view, order, first, last) ? 1 : 0;
             }
-            add_work(order, bounds, first, last, target.width, height, band_work[band]);
-            meeting.arrive_and_wait([&] { cut_bands(target.width, height, bands, target.pixels); });
+            add_work(order, bounds, first, last, height, band_work[band]);
+            meeting.arrive_and_wait([&] { cut_bands(height, bands); });
             if (std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; })) {
                 if (band == 0) {
                     pipeline::draw_segments_banded(
@@ -713,40 +713,25 @@ struct Renderer::Impl {
                 }
                 return;
             }
-            // The device rows (or columns) [from, to] of this band, filled with the background.
-            const int from = band_edges[band];
-            const int to = band_edges[band + 1] - 1;
+            // Device rows [y0, y1] of this band; memory rows are filled with the background.
+            const int y0 = band_edges[band];
+            const int y1 = band_edges[band + 1] - 1;
             std::vector<const Segment*>& mine = band_orders[band];
             mine.clear();
-            if (band_columns) {
-                for (std::size_t i = 0; i < n; ++i) {
-                    if (bounds[i].x1 >= from && bounds[i].x0 <= to && !bounds[i].empty()) {
-                        mine.push_back(order[i]);
-                    }
-                }
-            } else {
-                for (std::size_t i = 0; i < n; ++i) {
-                    if (bounds[i].y1 >= from && bounds[i].y0 <= to && !bounds[i].empty()) {
-                        mine.push_back(order[i]);
-                    }
+            for (std::size_t i = 0; i < n; ++i) {
+                if (bounds[i].y1 >= y0 && bounds[i].y0 <= y1 && !bounds[i].empty()) {
+                    mine.push_back(order[i]);
                 }
             }
             // Each thread's band is drawn as one thread draws a frame: in bands of recorded
             // geometry that stay in its core's cache when the picture is fill-heavy (W5r on two
             // threads 3.1-3.4 us a rectangle with the band drawn whole, as with one thread).
-            pipeline::BandedDraw part;
-            DeviceBox pixels{0, from, target.width - 1, to};
-            if (band_columns) {
-                part.first_column = from;
-                part.last_column = to;
-                pixels = {from, 0, to, height - 1};
-            } else {
-                part.first_row = from;
-                part.last_row = to;
-            }
-            if (from <= to) {
-                pipeline::draw_segments_banded(file, view.background, space, mine, target, pixels,
-                                               part);
+            pipeline::BandedDraw rows;
+            rows.first_row = y0;
+            rows.last_row = y1;
+            if (y0 <= y1) {
+                pipeline::draw_segments_banded(file, view.background, space, mine, target,
+                                               DeviceBox{0, y0, target.width - 1, y1}, rows);
             }
             walks += mine.size();
         });
@@ -765,119 +750,65 @@ struct Renderer::Impl {
     // with 1 band per thread, 15.6 M with 2, 19.0 M with 4 (the bands used to be 4 per thread,
     // cut evenly, taken from a shared counter to even out uneven bands).
     std::vector<std::vector<const Segment*>> band_orders;
-    // Band b is device rows [band_edges[b], band_edges[b + 1]), or columns with band_columns.
-    std::vector<int> band_edges;
-    bool band_columns = false;
-    // Per band's thread, what its share of the segments holds, by bins of rows and of columns:
-    // their estimated work and the work of walking them again in a second band (Along::edge),
-    // each as differences (bin k's value is the sum of entries 0 … k), and their total work.
-    struct Along {
-        std::vector<double> work;
-        std::vector<double> edge; // entry k: of those across the edge between bins k-1 and k
-        double total = 0.0;
-    };
-    struct BandWork {
-        Along rows;
-        Along columns;
-    };
-    std::vector<BandWork> band_work;
+    std::vector<int> band_edges; // band b is device rows [band_edges[b], band_edges[b + 1])
+    // Per band's thread, the estimated work of its share of the segments by bins of rows, as
+    // differences (bin k's work is the sum of entries 0 … k), and its total in the last entry.
+    std::vector<std::vector<double>> band_work;
     std::vector<char> band_whole; // per band's thread: whether its share holds a raster operation
     Meeting meeting;
     static constexpr int bin_rows = 8;
-    static constexpr int bin_columns = 16; // 64 bytes
 
-    static void spread(Along& along, int from, int to, double work, double again) {
-        const double per_bin = work / (to - from + 1);
-        along.work[static_cast<std::size_t>(from)] += per_bin;
-        along.work[static_cast<std::size_t>(to) + 1] -= per_bin;
-        along.edge[static_cast<std::size_t>(from) + 1] += again;
-        along.edge[static_cast<std::size_t>(to) + 1] -= again;
-        along.total += work;
-    }
-
-    // Adds the estimated work of order[first, last) to work (see BandWork): a segment's work
+    // Adds the estimated work of order[first, last) to work (see band_work): a segment's work
     // (its instructions and points, and its box's pixels for fills) spread evenly over the rows
-    // and over the columns of its bounds. Walking it again costs the instructions and points;
-    // across a column edge its box's rows too (a fill's rows are all met again, where a row
-    // edge splits them).
+    // of its bounds.
     static void add_work(std::span<const Segment* const> order, std::span<const DeviceBox> bounds,
-                         std::size_t first, std::size_t last, int width, int height,
-                         BandWork& work) {
-        const auto start = [](Along& along, int bins) {
-            along.work.assign(static_cast<std::size_t>(bins) + 1, 0.0);
-            along.edge.assign(static_cast<std::size_t>(bins) + 1, 0.0);
-            along.total = 0.0;
-        };
-        start(work.rows, (height + bin_rows - 1) / bin_rows);
-        start(work.columns, (width + bin_columns - 1) / bin_columns);
+                         std::size_t first, std::size_t last, int height,
+                         std::vector<double>& work) {
+        const int bins = (height + bin_rows - 1) / bin_rows;
+        work.assign(static_cast<std::size_t>(bins) + 2, 0.0);
+        double total = 0.0;
         for (std::size_t i = first; i < last; ++i) {
             const DeviceBox& box = bounds[i];
-            if (box.empty() || box.y1 < 0 || box.y0 >= height || box.x1 < 0 || box.x0 >= width) {
+            if (box.empty() || box.y1 < 0 || box.y0 >= height) {
                 continue;
             }
-            const double walk = 1.0 + static_cast<double>(order[i]->size) +
-                                0.5 * static_cast<double>(order[i]->values_size);
-            const double pixels = static_cast<double>(area(box)) / 4096.0; // 64x64: a point
-            spread(work.rows, std::clamp(box.y0, 0, height - 1) / bin_rows,
-                   std::clamp(box.y1, 0, height - 1) / bin_rows, walk + pixels, walk);
-            spread(work.columns, std::clamp(box.x0, 0, width - 1) / bin_columns,
-                   std::clamp(box.x1, 0, width - 1) / bin_columns, walk + pixels,
-                   walk + 4.0 * pixels);
+            const int from = std::clamp(box.y0, 0, height - 1) / bin_rows;
+            const int to = std::clamp(box.y1, 0, height - 1) / bin_rows;
+            // Instructions, points, and pixels for fills (a 64x64 box counts as a point).
+            const double w = 1.0 + static_cast<double>(order[i]->size) +
+                             0.5 * static_cast<double>(order[i]->values_size) +
+                             static_cast<double>(area(box)) / 4096.0;
+            const double per_bin = w / (to - from + 1);
+            work[static_cast<std::size_t>(from)] += per_bin;
+            work[static_cast<std::size_t>(to) + 1] -= per_bin;
+            total += w;
         }
+        work.back() = total;
     }
 
-    // Cuts the rows (or the columns) of the frame into `bands` bands of about equal estimated
-    // work (band_work of every band's thread), so that few bands still keep the threads equally
-    // busy; on top of the segments' work, a floor for clearing the pixels. Columns where their
-    // edges cut less work: W6's stars are as wide as high, the frame wider than high, so about
-    // 84 cross the middle column where 121 cross the middle row (their conservative boxes).
-    void cut_bands(int width, int height, unsigned bands, const std::uint32_t* pixels) {
-        double rows_again = 0.0;
-        double columns_again = 0.0;
-        std::vector<int>& by_rows = band_edges;
-        cut_along(&BandWork::rows, height, bin_rows, bands, by_rows, rows_again);
-        column_edges.assign(bands + 1, width);
-        cut_along(&BandWork::columns, width, bin_columns, bands, column_edges, columns_again);
-        band_columns = columns_again < rows_again;
-        if (band_columns) {
-            band_edges.swap(column_edges);
-            // Each edge on the start of a 64-byte line of the rows (of the first row: all rows
-            // of a frame 16 pixels wide or a multiple of that), so that the two threads never
-            // write one line, as their clears of the same rows at the same time would.
-            const auto past_line = static_cast<int>(reinterpret_cast<std::uintptr_t>(pixels) /
-                                                    sizeof(std::uint32_t) % bin_columns);
-            for (unsigned b = 1; b < bands; ++b) {
-                const int off = (past_line + band_edges[b]) % bin_columns;
-                const int at = band_edges[b] - off + (off >= bin_columns / 2 ? bin_columns : 0);
-                band_edges[b] = std::clamp(at, band_edges[b - 1], width);
-            }
-        }
-    }
-    std::vector<int> column_edges;
-
-    // cut_bands along one direction of `size` pixels in bins of `bin` (the Along of each
-    // BandWork), into edges; `again`: the work of the segments across the edges.
-    void cut_along(Along BandWork::*along, int size, int bin, unsigned bands,
-                   std::vector<int>& edges, double& again) const {
-        edges.assign(bands + 1, size);
-        edges[0] = 0;
-        again = 0.0;
-        const int bins = (size + bin - 1) / bin;
+    // Cuts the rows into `bands` bands of about equal estimated work (band_work of every band's
+    // thread), so that few bands (each band edge costs a second walk of the segments across it
+    // and clipped lines) still keep the threads equally busy; on top of the segments' work, a
+    // floor for clearing the rows.
+    void cut_bands(int height, unsigned bands) {
+        band_edges.assign(bands + 1, height);
+        band_edges[0] = 0;
+        const int bins = (height + bin_rows - 1) / bin_rows;
         if (bands < 2 || bins < 1) {
             for (unsigned b = 0; b <= bands; ++b) {
-                edges[b] = static_cast<int>(static_cast<long long>(size) * b / bands);
+                band_edges[b] = static_cast<int>(static_cast<long long>(height) * b / bands);
             }
             return;
         }
         double total = 0.0;
-        for (const BandWork& work : band_work) {
-            total += (work.*along).total;
+        for (const std::vector<double>& work : band_work) {
+            total += work.back();
         }
         const double floor = 0.25 * (total > 0.0 ? total : 1.0) / bins;
         // The work of bin k: the running sum of the differences, plus the floor.
         const auto bin_work = [&](int k, double& density) {
-            for (const BandWork& work : band_work) {
-                density += (work.*along).work[static_cast<std::size_t>(k)];
+            for (const std::vector<double>& work : band_work) {
+                density += work[static_cast<std::size_t>(k)];
             }
             return density + floor;
         };
@@ -886,32 +817,19 @@ struct Renderer::Impl {
         for (int k = 0; k < bins; ++k) {
             running += bin_work(k, density);
         }
-        // Band b ends at the first bin where the running work passes b / bands of it all.
         double sum = 0.0;
-        double across = 0.0; // the work across the edge before bin k
         density = 0.0;
         unsigned b = 1;
         for (int k = 0; k < bins && b < bands; ++k) {
-            for (const BandWork& work : band_work) {
-                across += (work.*along).edge[static_cast<std::size_t>(k)];
-            }
             const double here = bin_work(k, density);
             sum += here;
             while (b < bands && sum >= running * b / bands) {
                 // Within the bin, where its work (taken as even) reaches the share: a band edge
-                // at the bin's end would give the band below it up to a bin too much (W6 in
-                // rows: the lower band's thread 6.01 M instructions, the upper's 5.88 M).
+                // at the bin's end would give the band below it up to a bin too much (W6: the
+                // lower band's thread 6.01 M instructions, the upper's 5.88 M).
                 const double part = std::clamp(1.0 - (sum - running * b / bands) / here, 0.0, 1.0);
-                const int at = k * bin + static_cast<int>(std::lround(part * bin));
-                edges[b++] = std::min(size, at);
-                // The work across the edge: that across the nearer end of the bin.
-                double next = across;
-                if (part >= 0.5) {
-                    for (const BandWork& work : band_work) {
-                        next += (work.*along).edge[static_cast<std::size_t>(k) + 1];
-                    }
-                }
-                again += next;
+                band_edges[b++] =
+                    std::min(height, k * bin_rows + static_cast<int>(std::lround(part * bin_rows)));
             }
         }
     }
