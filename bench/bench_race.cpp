@@ -35,6 +35,7 @@ constexpr std::string_view layout_implementations[] = {"ours-whole", "ours-bands
 
 struct Options {
     int runs = 7;
+    int frames = 0; // W6/W7 frames per timed run; 0: the default (units_per_run)
     WorkloadSize size = WorkloadSize::Full;
     std::vector<WorkloadId> workloads;
     std::vector<std::string> implementations;
@@ -44,9 +45,11 @@ struct Options {
 void print_usage() {
     fmt::print(
         stderr,
-        "usage: bench_race [--runs N] [--only W1,W3,…] [--impl ours,cairo,…] [--quick] "
-        "[--check]\n"
+        "usage: bench_race [--runs N] [--frames N] [--only W1,W3,…] [--impl ours,cairo,…] "
+        "[--quick] [--check]\n"
         "  --runs N   timed runs per implementation after one warm-up run (default 7)\n"
+        "  --frames N W6/W7 frames in one timed run (default 10; an animation's steady state\n"
+        "             with more: each run starts after the other implementations' runs)\n"
         "  --only     workloads among W1 W1c W2 W3 W4o W4f W5c W5r W6 W7 (default all)\n"
         "  --impl     implementations among ours ours-2t textbook cairo cairo-aa sdl2 (default "
         "all)\n"
@@ -97,6 +100,12 @@ std::optional<Options> parse_options(int argc, char** argv) {
             options.runs = std::atoi(argv[++i]);
             if (options.runs < 1) {
                 fmt::print(stderr, "bench_race: --runs needs a positive count\n");
+                return std::nullopt;
+            }
+        } else if (arg == "--frames" && has_value) {
+            options.frames = std::atoi(argv[++i]);
+            if (options.frames < 1) {
+                fmt::print(stderr, "bench_race: --frames needs a positive count\n");
                 return std::nullopt;
             }
         } else if (arg == "--only" && has_value) {
@@ -162,12 +171,13 @@ std::unique_ptr<Painter> make_painter(std::string_view name) {
 
 // How many units (pictures, clears or frames) one timed run holds: a single clear or frame is
 // too short to time alone on a noisy machine.
-int units_per_run(const Workload& workload, WorkloadSize size) {
+int units_per_run(const Workload& workload, const Options& options) {
+    const bool full = options.size == WorkloadSize::Full;
     switch (workload.kind) {
     case PrimitiveKind::Clear:
-        return size == WorkloadSize::Full ? 20 : 2;
+        return full ? 20 : 2;
     case PrimitiveKind::Star:
-        return size == WorkloadSize::Full ? 10 : 2;
+        return options.frames > 0 ? options.frames : full ? 10 : 2;
     default:
         return 1;
     }
@@ -192,11 +202,17 @@ Stats stats_of(std::vector<double> values) {
 }
 
 std::string group_thousands(long long value) {
-    std::string digits = std::to_string(value < 0 ? -value : value);
-    for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) {
-        digits.insert(static_cast<std::size_t>(i), ",");
+    // Built forwards rather than by inserting commas: g++ 12 -O3 -g warned -Wrestrict inside
+    // std::string::insert (a false positive of libstdc++), and this needs no moves.
+    const std::string digits = std::to_string(value < 0 ? -value : value);
+    std::string grouped = value < 0 ? "-" : "";
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) {
+            grouped += ',';
+        }
+        grouped += digits[i];
     }
-    return value < 0 ? "-" + digits : digits;
+    return grouped;
 }
 
 std::string format_value(double value, bool milliseconds) {
@@ -254,7 +270,7 @@ std::int64_t differing_pixels(const df::bench::PictureView& a, const df::bench::
 
 Row race(WorkloadId id, const Options& options) {
     const Workload workload = df::bench::make_workload(id, options.size);
-    const int units = units_per_run(workload, options.size);
+    const int units = units_per_run(workload, options);
     const bool milliseconds = per_frame(workload);
     const double per_unit_divisor =
         milliseconds ? 1e6 : static_cast<double>(workload.primitive_count());
@@ -554,14 +570,16 @@ bool agreement_holds(const std::vector<Row>& rows) {
 }
 
 int run_race(const Options& options) {
-    fmt::print("bench_race: 1920x1080 ARGB, {} run(s) after a warm-up, interleaved; {} workloads; "
-               "Cairo {}, SDL {}; g++ {}; {}\n",
-               options.runs, options.size == WorkloadSize::Full ? "full" : "quick",
-               df::bench::cairo_version(), df::bench::sdl_version(), __VERSION__,
+    fmt::print(
+        "bench_race: 1920x1080 ARGB, {} run(s) after a warm-up, interleaved; {} workloads{}; "
+        "Cairo {}, SDL {}; g++ {}; {}\n",
+        options.runs, options.size == WorkloadSize::Full ? "full" : "quick",
+        options.frames > 0 ? fmt::format(", {} W6/W7 frames a run", options.frames) : "",
+        df::bench::cairo_version(), df::bench::sdl_version(), __VERSION__,
 #ifdef NDEBUG
-               "assertions off"
+        "assertions off"
 #else
-               "assertions ON (not an optimised build?)"
+        "assertions ON (not an optimised build?)"
 #endif
     );
     std::vector<Row> rows;
