@@ -202,17 +202,25 @@ Stats stats_of(std::vector<double> values) {
 }
 
 std::string group_thousands(long long value) {
-    // Built forwards rather than by inserting commas: g++ 12 -O3 -g warned -Wrestrict inside
-    // std::string::insert (a false positive of libstdc++), and this needs no moves.
-    const std::string digits = std::to_string(value < 0 ? -value : value);
-    std::string grouped = value < 0 ? "-" : "";
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) {
-            grouped += ',';
+    // Written backwards into a buffer: g++ 12 -O3 -g warns -Wrestrict (a false positive of
+    // libstdc++) for comma insertion or appends into a std::string.
+    char text[32];
+    char* start = std::end(text);
+    unsigned long long magnitude = value < 0 ? 0ULL - static_cast<unsigned long long>(value)
+                                             : static_cast<unsigned long long>(value);
+    int digits = 0;
+    do {
+        if (digits > 0 && digits % 3 == 0) {
+            *--start = ',';
         }
-        grouped += digits[i];
+        *--start = static_cast<char>('0' + magnitude % 10);
+        magnitude /= 10;
+        ++digits;
+    } while (magnitude != 0);
+    if (value < 0) {
+        *--start = '-';
     }
-    return grouped;
+    return std::string(start, std::end(text));
 }
 
 std::string format_value(double value, bool milliseconds) {
