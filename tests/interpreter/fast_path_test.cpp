@@ -818,6 +818,17 @@ void plot_clipped_walk(Framebuffer& frame, const DeviceBox& clip, Point a, Point
     }
 }
 
+// The segment a → b as the one segment of an open shape, stroked over `start` in the clip box.
+Framebuffer stroked_as_shape(const Framebuffer& start, const DeviceBox& clip, Point a, Point b,
+                             LineAlgorithm algorithm, Color color) {
+    Framebuffer shape = start;
+    Canvas shape_canvas(shape.view(), clip);
+    const Point ends[2] = {a, b};
+    df::raster::stroke_shape(shape_canvas, ends, PolylineClosure::Open,
+                             Stroke{color, 0xFFFF, 1, algorithm});
+    return shape;
+}
+
 // A small clip box somewhere in the canvas (at least one pixel).
 DeviceBox small_clip(SplitMix64& random) {
     const int x0 = random.range(0, canvas_width - 1);
@@ -915,12 +926,9 @@ TEST_CASE("Opaque lines across a small clip box draw the unclipped walk's pixels
         Canvas lines_canvas(lines.view(), clip);
         df::raster::OpaqueLines(lines_canvas).line(a, b, color.argb, algorithm, phase);
 
-        // As the one segment of a shape, and as a crossing segment among inside ones.
-        Framebuffer shape = start;
-        Canvas shape_canvas(shape.view(), clip);
-        const Point ends[2] = {a, b};
-        df::raster::stroke_shape(shape_canvas, ends, PolylineClosure::Open,
-                                 Stroke{color, 0xFFFF, 1, algorithm});
+        // As the one segment of a shape (segments across the edge among inside ones: the
+        // polyline test below).
+        const Framebuffer shape = stroked_as_shape(start, clip, a, b, algorithm, color);
 
         CAPTURE(seed, i, a.x, a.y, b.x, b.y, algorithm == LineAlgorithm::Dda, clip.x0, clip.y0,
                 clip.x1, clip.y1);
@@ -1014,11 +1022,7 @@ TEST_CASE("stroke_shape's segments cut by any edge or corner of the clip box dra
         Framebuffer expected = start;
         plot_clipped_walk(expected, clip, a, b, algorithm, color);
 
-        Framebuffer shape = start;
-        Canvas shape_canvas(shape.view(), clip);
-        const Point ends[2] = {a, b};
-        df::raster::stroke_shape(shape_canvas, ends, PolylineClosure::Open,
-                                 Stroke{color, 0xFFFF, 1, algorithm});
+        const Framebuffer shape = stroked_as_shape(start, clip, a, b, algorithm, color);
 
         CAPTURE(seed, i, a.x, a.y, b.x, b.y, algorithm == LineAlgorithm::Dda, clip.x0, clip.y0,
                 clip.x1, clip.y1);
