@@ -436,14 +436,34 @@ struct Renderer::Impl {
                      const View& view, const Segment& row) {
         const Transform2D to_device = space.window_to_device * row.attributes.transform;
         const SegmentView segment = file.view(row);
-        e.bounds = pipeline::bounds_of(segment, to_device, space, view.background);
-        if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
-            // The highlight frame lies two pixels outside the bounds.
-            e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
-        }
+        e.bounds =
+            with_highlight(pipeline::bounds_of(segment, to_device, space, view.background), row);
         e.raster_operation = pipeline::has_raster_operation(segment);
         e.revision = row.revision;
         e.exact = true;
+    }
+
+    // The bounds with the highlight frame, which lies two pixels outside them, when the row is
+    // highlighted.
+    static DeviceBounds with_highlight(DeviceBounds b, const Segment& row) {
+        if (row.attributes.highlighting == Highlighting::On && !b.empty()) {
+            b = {b.x0 - 3, b.y0 - 3, b.x1 + 3, b.y1 + 3};
+        }
+        return b;
+    }
+
+    // Conservative bounds of the row from its content box, highlight included; none when only
+    // a walk bounds it. Leaves the content box in e.contents.
+    static std::optional<DeviceBounds> loose_bounds(CacheEntry& e, const DisplayFile& file,
+                                                    const pipeline::DeviceSpace& space,
+                                                    const Segment& row) {
+        const pipeline::ContentBox& contents = contents_of(e, file, row);
+        const auto b = pipeline::conservative_bounds(
+            contents, space.window_to_device * row.attributes.transform, space);
+        if (!b) {
+            return std::nullopt;
+        }
+        return with_highlight(*b, row);
     }
 
     // The content box of the row's contents, cached by their revision.
@@ -461,18 +481,13 @@ struct Renderer::Impl {
     static void fill_loosely(CacheEntry& e, const DisplayFile& file,
                              const pipeline::DeviceSpace& space, const View& view,
                              const Segment& row) {
-        const pipeline::ContentBox& contents = contents_of(e, file, row);
-        const auto b = pipeline::conservative_bounds(
-            contents, space.window_to_device * row.attributes.transform, space);
+        const auto b = loose_bounds(e, file, space, row);
         if (!b) {
             fill(e, file, space, view, row);
             return;
         }
         e.bounds = *b;
-        if (row.attributes.highlighting == Highlighting::On && !e.bounds.empty()) {
-            e.bounds = {e.bounds.x0 - 3, e.bounds.y0 - 3, e.bounds.x1 + 3, e.bounds.y1 + 3};
-        }
-        e.raster_operation = contents.raster_operation;
+        e.raster_operation = e.contents.raster_operation;
         e.revision = row.revision;
         e.exact = false;
     }
@@ -980,22 +995,12 @@ struct Renderer::Impl {
         for (std::size_t i = first; i < last; ++i) {
             const Segment& row = *order[i];
             CacheEntry& e = *order_entries[i];
-            const pipeline::ContentBox& contents = contents_of(e, file, row);
-            whole = whole || contents.raster_operation;
-            const auto b = pipeline::conservative_bounds(
-                contents, space.window_to_device * row.attributes.transform, space);
-            if (!b) {
-                if (e.revision != row.revision || !e.exact) {
-                    fill(e, file, space, view, row);
-                }
-                order_bounds[i] = to_box(e.bounds);
-                continue;
+            const auto b = loose_bounds(e, file, space, row);
+            whole = whole || e.contents.raster_operation;
+            if (!b && (e.revision != row.revision || !e.exact)) {
+                fill(e, file, space, view, row);
             }
-            DeviceBox box = to_box(*b);
-            if (row.attributes.highlighting == Highlighting::On && !box.empty()) {
-                box = {box.x0 - 3, box.y0 - 3, box.x1 + 3, box.y1 + 3};
-            }
-            order_bounds[i] = box;
+            order_bounds[i] = to_box(b ? *b : e.bounds);
         }
         return whole;
     }
