@@ -68,11 +68,106 @@ std::uint64_t next_revision() {
     return ++next;
 }
 
+// A journal epoch, unique in the process.
+std::uint64_t next_epoch() {
+    static std::atomic<std::uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
 } // namespace
+
+// ---- the change journal -----------------------------------------------------------------
+
+DisplayFile::Journal::Journal() : epoch_(next_epoch()) {}
+
+DisplayFile::Journal::Journal(const Journal& other)
+    : epoch_(next_epoch()), base_(other.base_), rows_(other.rows_), after_(other.after_) {}
+
+DisplayFile::Journal& DisplayFile::Journal::operator=(const Journal& other) {
+    if (this != &other) {
+        rows_ = other.rows_;
+        after_ = other.after_;
+        base_ = other.base_;
+    }
+    epoch_ = next_epoch();
+    return *this;
+}
+
+DisplayFile::Journal::Journal(Journal&& other) noexcept
+    : epoch_(next_epoch()), base_(other.base_), rows_(std::move(other.rows_)),
+      after_(std::move(other.after_)) {
+    other.epoch_ = next_epoch();
+    other.restart(after_.empty() ? base_ : after_.back());
+}
+
+DisplayFile::Journal& DisplayFile::Journal::operator=(Journal&& other) noexcept {
+    if (this != &other) {
+        base_ = other.base_;
+        rows_ = std::move(other.rows_);
+        after_ = std::move(other.after_);
+        other.epoch_ = next_epoch();
+        other.restart(after_.empty() ? base_ : after_.back());
+    }
+    epoch_ = next_epoch();
+    return *this;
+}
+
+void DisplayFile::Journal::note(std::size_t row, std::uint64_t revision) noexcept {
+    if (!rows_.empty() && rows_.back() == row) {
+        after_.back() = revision;
+        return;
+    }
+    if (rows_.size() == journal_capacity) {
+        // The oldest half goes: the revision after it becomes the base.
+        constexpr auto half = static_cast<std::ptrdiff_t>(journal_capacity / 2);
+        base_ = after_[journal_capacity / 2 - 1];
+        rows_.erase(rows_.begin(), rows_.begin() + half);
+        after_.erase(after_.begin(), after_.begin() + half);
+    }
+    if (rows_.capacity() < journal_capacity || after_.capacity() < journal_capacity) {
+        try {
+            rows_.reserve(journal_capacity);
+            after_.reserve(journal_capacity);
+        } catch (...) {
+            restart(revision); // without room, nothing older can be answered for
+            return;
+        }
+    }
+    rows_.push_back(row); // cannot throw: reserved
+    after_.push_back(revision);
+}
+
+void DisplayFile::Journal::restart(std::uint64_t revision) noexcept {
+    rows_.clear();
+    after_.clear();
+    base_ = revision;
+}
+
+std::optional<std::span<const std::size_t>>
+DisplayFile::Journal::since(std::uint64_t epoch, std::uint64_t revision) const {
+    if (epoch != epoch_) {
+        return std::nullopt;
+    }
+    // Revisions come from per-thread blocks, so they need not rise along the journal: the
+    // entry is found by equality, from the newest back (a recent revision is a short search).
+    const std::span<const std::size_t> rows(rows_);
+    for (std::size_t k = after_.size(); k-- > 0;) {
+        if (after_[k] == revision) {
+            return rows.subspan(k + 1);
+        }
+    }
+    if (revision == base_) {
+        return rows;
+    }
+    return std::nullopt;
+}
+
+// ---- revisions --------------------------------------------------------------------------
 
 void DisplayFile::touch(Segment& row) {
     row.revision = next_revision();
     revision_ = row.revision;
+    journal_.note(static_cast<std::size_t>(&row - rows_.data()), revision_);
 }
 
 void DisplayFile::touch_contents(Segment& row) {
@@ -127,6 +222,7 @@ void DisplayFile::create_segment(SegmentName name) {
     open_ = name;
     current_ = AttributeState{};
     touch_contents(rows_.back());
+    journal_.restart(revision_); // a new row
 }
 
 void DisplayFile::close_segment() {
@@ -152,6 +248,7 @@ void DisplayFile::close_segment() {
     open_.reset();
     current_ = AttributeState{};
     touch_contents(fresh);
+    journal_.restart(revision_); // the rows after segment 0 moved down
 }
 
 void DisplayFile::delete_segment(SegmentName name) {
@@ -171,6 +268,7 @@ void DisplayFile::delete_segment(SegmentName name) {
     order_.erase(order_.begin() + static_cast<std::ptrdiff_t>(position));
     index_.erase(found);
     revision_ = next_revision();
+    journal_.restart(revision_); // the rows after it moved down
 }
 
 void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
@@ -195,6 +293,7 @@ void DisplayFile::rename_segment(SegmentName old_name, SegmentName new_name) {
     Segment& row = rows_[position];
     row.name = new_name;
     touch(row);
+    journal_.restart(revision_); // a name left and another came
 }
 
 void DisplayFile::new_frame() {
@@ -204,6 +303,7 @@ void DisplayFile::new_frame() {
         current_ = AttributeState{};
     }
     revision_ = next_revision();
+    journal_.note(zero, revision_);
 }
 
 // Removes a row's instructions and pool values and shifts the rows that follow down.

@@ -147,12 +147,58 @@ public:
     const AttributeState& current_attributes() const { return current_; }
     // Changes on every successful mutating call: a cheap "did anything change" for viewers.
     std::uint64_t revision() const { return revision_; }
+
+    // The change journal, for incremental redraw: which rows may have changed since an earlier
+    // revision of this object, so that a renderer need not compare every row each frame.
+    // journal_epoch() names this object's history: it is new (unique in the process) for every
+    // DisplayFile constructed, copied or moved into, and for one moved from, so a stamp
+    // (epoch, revision) taken from one object never matches another.
+    std::uint64_t journal_epoch() const { return journal_.epoch(); }
+    // The positions in segments() of every row whose revision changed since this object's
+    // revision `revision` under `epoch` (oldest change first; a row may be listed more than
+    // once, and a listed row may not have changed: compare revisions); row positions and the
+    // table's rows are then those of that revision. std::nullopt when the journal cannot say:
+    // another epoch, a revision it never saw or no longer remembers (it keeps the last
+    // journal_capacity changes, and forgets the half oldest when full), or a change of the
+    // table since (a segment created, closed, deleted or renamed: the journal restarts). The
+    // span lasts until the next mutating call.
+    std::optional<std::span<const std::size_t>> changes_since(std::uint64_t epoch,
+                                                              std::uint64_t revision) const {
+        return journal_.since(epoch, revision);
+    }
+    static constexpr std::size_t journal_capacity = 256;
     const Limits& limits() const { return limits_; }
 
     // Equal segment tables (names, starts, sizes, attributes, order) and instructions.
     friend bool operator==(const DisplayFile& a, const DisplayFile& b);
 
 private:
+    // The rows touched since a base revision, one entry per change (consecutive changes of
+    // one row share an entry, which then holds the last revision).
+    class Journal {
+    public:
+        Journal();
+        Journal(const Journal& other); // the same entries under a new epoch
+        Journal& operator=(const Journal& other);
+        Journal(Journal&& other) noexcept; // both sides get a new epoch
+        Journal& operator=(Journal&& other) noexcept;
+        ~Journal() = default;
+
+        std::uint64_t epoch() const { return epoch_; }
+        // Row `row` changed, and the file's revision is now `revision`.
+        void note(std::size_t row, std::uint64_t revision) noexcept;
+        // Nothing before `revision` is known any more.
+        void restart(std::uint64_t revision) noexcept;
+        std::optional<std::span<const std::size_t>> since(std::uint64_t epoch,
+                                                          std::uint64_t revision) const;
+
+    private:
+        std::uint64_t epoch_ = 0;
+        std::uint64_t base_ = 0;           // the revision before the first entry
+        std::vector<std::size_t> rows_;    // row positions, oldest first
+        std::vector<std::uint64_t> after_; // the file's revision after each entry's change
+    };
+
     Segment& settable_row(SegmentName name);
     void touch(Segment& row);
     void touch_contents(Segment& row);
@@ -182,6 +228,7 @@ private:
     std::optional<SegmentName> open_;
     AttributeState current_; // of the receiving segment
     std::uint64_t revision_ = 0;
+    Journal journal_;
 };
 
 } // namespace df

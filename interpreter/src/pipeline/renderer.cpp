@@ -368,6 +368,7 @@ struct Renderer::Impl {
         if (!cache_view || !(*cache_view == view)) {
             cache.clear();
             by_row.clear();
+            seen.ready = false;
             art_points = 0;
             cache_view = view;
         }
@@ -562,7 +563,8 @@ struct Renderer::Impl {
         // bands only need conservative bounds, and the damage of the next frame too: those
         // come without a walk. A few are bounded exactly, for a tight damage; so are the
         // segments left with loose bounds that stayed as they were.
-        if (changed.size() >= 64) {
+        loose_left = changed.size() >= 64;
+        if (loose_left) {
             // On the pool's threads when there are many (each entry its own): an animation
             // moving W6's 1,000 stars spent ~0.3 M instructions a frame here before its bands.
             const unsigned tasks = pool.threads();
@@ -621,6 +623,7 @@ struct Renderer::Impl {
             it = cache.erase(it);
         }
         by_row.clear(); // it points at entries
+        seen.ready = false;
     }
     std::vector<std::pair<const Segment*, CacheEntry*>> changed;
     static constexpr std::size_t parallel_loose = 512; // segments
@@ -886,21 +889,136 @@ struct Renderer::Impl {
         bounds_y0.resize(n);
         bounds_x1.resize(n);
         bounds_y1.resize(n);
+        row_slot.assign(rows.size(), no_slot);
+        slot_priority.resize(n);
         bool whole = false;
         for (std::size_t k = 0; k < n; ++k) {
             const auto i = static_cast<std::size_t>(frame_order[k] - rows.data());
+            row_slot[i] = k;
+            slot_priority[k] = frame_order[k]->attributes.priority;
             const RowCache& known = by_row[i];
             const DeviceBox b = now.segments[i].bounds;
             order_bounds[k] = b;
             order_entries[k] = known.entry;
             whole |= known.raster_operation;
-            const bool empty = b.empty();
-            bounds_x0[k] = empty ? std::numeric_limits<int>::max() : b.x0;
-            bounds_y0[k] = empty ? std::numeric_limits<int>::max() : b.y0;
-            bounds_x1[k] = empty ? std::numeric_limits<int>::min() : b.x1;
-            bounds_y1[k] = empty ? std::numeric_limits<int>::min() : b.y1;
+            set_slot_bounds(k, b);
         }
         return whole;
+    }
+
+    // Slot k of the four arrays of touching.
+    void set_slot_bounds(std::size_t k, const DeviceBox& b) {
+        const bool empty = b.empty();
+        bounds_x0[k] = empty ? std::numeric_limits<int>::max() : b.x0;
+        bounds_y0[k] = empty ? std::numeric_limits<int>::max() : b.y0;
+        bounds_x1[k] = empty ? std::numeric_limits<int>::min() : b.x1;
+        bounds_y1[k] = empty ? std::numeric_limits<int>::min() : b.y1;
+    }
+
+    // What the last frame saw of its display file, for the next frame to ask the file's
+    // journal what changed since (patch_from_journal): set by every render_frame, undone by
+    // whatever makes the frame's state another's (the cache cleared, entries dropped,
+    // order_bounds rewritten by render).
+    struct Seen {
+        bool ready = false;
+        std::uint64_t epoch = 0;
+        std::uint64_t revision = 0;
+        const Segment* rows = nullptr;
+        std::size_t count = 0;
+    };
+    Seen seen;
+    // Row position -> its place in frame_order (no_slot: not drawn), and each place's priority
+    // as it was when the order was made.
+    static constexpr std::size_t no_slot = std::numeric_limits<std::size_t>::max();
+    std::vector<std::size_t> row_slot;
+    std::vector<double> slot_priority;
+    bool loose_left = false; // the last refresh left rows with conservative bounds
+    std::vector<std::size_t> journal_rows;
+
+    // The frame's damage from the display file's journal (the rows that changed since the
+    // last frame, usually a few of a thousand) instead of refresh's pass over every row, the
+    // comparison of two snapshots and bounds_in_order: shown, the order's bounds and the four
+    // arrays are patched at the changed rows. False, with shown and the order's state as they
+    // were, when the journal cannot say (another file or copy, a created, deleted or renamed
+    // segment, too many changes), when rows are left with conservative bounds, or when a
+    // changed row would move in the drawing order (its visibility, emptiness or priority
+    // changed) or holds a raster operation: the full pass then.
+    bool patch_from_journal(const DisplayFile& file, const pipeline::DeviceSpace& space,
+                            const View& view, std::span<const Segment> rows,
+                            std::vector<DeviceBox>& damage) {
+        if (!seen.ready || loose_left || seen.epoch != file.journal_epoch() ||
+            seen.rows != rows.data() || seen.count != rows.size() ||
+            shown.segments.size() != rows.size() || by_row.size() != rows.size() ||
+            row_slot.size() != rows.size()) {
+            return false;
+        }
+        const auto listed = file.changes_since(seen.epoch, seen.revision);
+        if (!listed || listed->size() >= 64) {
+            return false;
+        }
+        journal_rows.clear();
+        for (const std::size_t i : *listed) {
+            if (i >= rows.size()) {
+                return false;
+            }
+            const Segment& row = rows[i];
+            const SegmentState& state = shown.segments[i];
+            if (state.revision == row.revision ||
+                std::find(journal_rows.begin(), journal_rows.end(), i) != journal_rows.end()) {
+                continue;
+            }
+            const bool drawn = row.attributes.visibility == Visibility::Visible && row.size > 0;
+            const std::size_t slot = row_slot[i];
+            if (state.name != row.name || drawn != (slot != no_slot) ||
+                (drawn && slot_priority[slot] != row.attributes.priority)) {
+                return false;
+            }
+            journal_rows.push_back(i);
+        }
+        // As refresh does for these rows. The entries and their rows' copies may change
+        // here even if the full pass follows: it reads them as refresh would have left them.
+        stale.clear();
+        for (const std::size_t i : journal_rows) {
+            const Segment& row = rows[i];
+            if (row_slot[i] == no_slot) {
+                continue;
+            }
+            const RowCache& known = known_at(i, row);
+            if (known.revision != row.revision) {
+                changed.push_back({&row, known.entry});
+            } else if (!known.exact) {
+                stale.push_back({&row, known.entry});
+            }
+        }
+        fill_changed(file, space, view);
+        bool raster_operation = false;
+        for (const std::size_t i : journal_rows) {
+            if (row_slot[i] != no_slot) {
+                by_row[i].take(*by_row[i].entry);
+                raster_operation |= by_row[i].raster_operation;
+            }
+        }
+        if (raster_operation || loose_left) {
+            return false;
+        }
+        // In row order, as add_changes would add them.
+        std::sort(journal_rows.begin(), journal_rows.end());
+        for (const std::size_t i : journal_rows) {
+            SegmentState& state = shown.segments[i];
+            state.revision = rows[i].revision;
+            const std::size_t k = row_slot[i];
+            if (k == no_slot) {
+                continue;
+            }
+            const DeviceBox b = by_row[i].bounds;
+            add_damage(damage, state.bounds);
+            add_damage(damage, b);
+            state.bounds = b;
+            order_bounds[k] = b;
+            order_entries[k] = by_row[i].entry;
+            set_slot_bounds(k, b);
+        }
+        return true;
     }
 
     // The segments of order whose bounds meet d (not empty), in order, and their entries. A
@@ -973,6 +1091,7 @@ struct Renderer::Impl {
                       std::span<const Segment* const> order) {
         use_view(view);
         forget_deleted(file);
+        seen.ready = false; // order_bounds and order_entries are now another order's
         const std::size_t n = order.size();
         order_bounds.resize(n);
         order_entries.resize(n);
@@ -1072,22 +1191,32 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         target.clear(view.background);
         now.segments.clear();
         std::swap(s.shown, now);
+        s.seen.ready = false;
         return target;
     }
     const std::span<const Segment> rows = file.segments();
-    s.refresh(file, *space, view, rows, now);
-    const std::span<const Segment* const> order = s.frame_order;
-    const bool whole = s.bounds_in_order(rows, now);
-    now.whole = whole;
-
-    // The damage: old and new bounds of every segment that changed, appeared or went away.
+    // The damage: old and new bounds of every segment that changed, appeared or went away:
+    // from the display file's journal when it can say, else from a pass over every row.
     std::vector<DeviceBox>& damage = s.frame_damage;
     damage.clear();
-    const bool can_patch =
-        s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
-    if (can_patch) {
-        s.add_changes_of(old, now, damage);
+    const bool journaled = s.options.incremental == Incremental::On && old.valid && !old.whole &&
+                           old.view == view &&
+                           s.patch_from_journal(file, *space, view, rows, damage);
+    bool whole = false;
+    bool can_patch = journaled;
+    if (!journaled) {
+        damage.clear();
+        s.refresh(file, *space, view, rows, now);
+        whole = s.bounds_in_order(rows, now);
+        now.whole = whole;
+        can_patch =
+            s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
+        if (can_patch) {
+            s.add_changes_of(old, now, damage);
+        }
     }
+    const std::span<const Segment* const> order = s.frame_order;
+    s.seen = {true, file.journal_epoch(), file.revision(), rows.data(), rows.size()};
     long long damaged_area = 0;
     for (DeviceBox& d : damage) {
         d = intersect(d, space->clip_pixels);
@@ -1168,7 +1297,9 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             }
         }
     }
-    std::swap(s.shown, now); // now: the old snapshot, to be reused
+    if (!journaled) {
+        std::swap(s.shown, now); // now: the old snapshot, to be reused
+    }
     return target;
 }
 
