@@ -855,11 +855,8 @@ struct Renderer::Impl {
     std::vector<DeviceBox> order_bounds;
     std::vector<CacheEntry*> order_entries; // parallel to order_bounds
     // render_frame's lists, kept so that a frame allocates nothing once they have grown: the
-    // damage, the segments meeting a damaged rectangle with their entries and line art, and the
-    // snapshot before the last one (reused for the next one).
+    // damage and the snapshot before the last one (reused for the next one).
     std::vector<DeviceBox> frame_damage;
-    std::vector<const Segment*> touching_rows;
-    std::vector<CacheEntry*> touching_entries;
     Snapshot spare;
     // An incremental frame's damaged rectangles with their segments (patch_rows, and their line
     // art or none in patch_art, from `first` on); drawn on the pool's threads when there are
@@ -906,6 +903,72 @@ struct Renderer::Impl {
         return whole;
     }
 
+    // A coarse index of the order's bounds for touching: the frame cut into strips of
+    // strip_size columns and strips of strip_size rows, each with a bit set over the order's
+    // places (strip_words words) of the segments whose bounds meet it. A damaged rectangle's
+    // candidates are the bits of its column strips and of its row strips, in drawing order:
+    // a rectangle then visits the few dozen segments near it instead of all the boxes.
+    static constexpr int strip_shift = 6;
+    DeviceBox strip_frame;
+    std::size_t strip_words = 0;
+    std::size_t column_strips = 0;
+    std::vector<std::uint64_t> strip_bits; // column strips, then row strips, strip_words each
+
+    // The strips of the box (clipped to the frame), as [first, last] column and row strips;
+    // false when it misses the frame.
+    bool strips_of(const DeviceBox& b, int& c0, int& c1, int& r0, int& r1) const {
+        const DeviceBox in = intersect(b, strip_frame);
+        if (in.empty()) {
+            return false;
+        }
+        c0 = (in.x0 - strip_frame.x0) >> strip_shift;
+        c1 = (in.x1 - strip_frame.x0) >> strip_shift;
+        r0 = (in.y0 - strip_frame.y0) >> strip_shift;
+        r1 = (in.y1 - strip_frame.y0) >> strip_shift;
+        return true;
+    }
+
+    // Sets (or clears) place k's bit in the strips its box meets.
+    void mark_strips(std::size_t k, const DeviceBox& b, bool set) {
+        int c0 = 0;
+        int c1 = -1;
+        int r0 = 0;
+        int r1 = -1;
+        if (b.empty() || !strips_of(b, c0, c1, r0, r1)) {
+            return;
+        }
+        const std::size_t word = k / 64;
+        const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+        const auto mark = [&](std::size_t strip) {
+            std::uint64_t& w = strip_bits[strip * strip_words + word];
+            w = set ? w | bit : w & ~bit;
+        };
+        for (int c = c0; c <= c1; ++c) {
+            mark(static_cast<std::size_t>(c));
+        }
+        for (int r = r0; r <= r1; ++r) {
+            mark(column_strips + static_cast<std::size_t>(r));
+        }
+    }
+
+    // The strips of the whole order (order_bounds) over the frame's pixels.
+    void index_strips(const DeviceBox& frame) {
+        strip_frame = frame;
+        const std::size_t n = order_bounds.size();
+        strip_words = (n + 63) / 64;
+        if (frame.empty()) {
+            column_strips = 0;
+            strip_bits.clear();
+            return;
+        }
+        column_strips = static_cast<std::size_t>((frame.x1 - frame.x0) >> strip_shift) + 1;
+        const auto row_strips = static_cast<std::size_t>((frame.y1 - frame.y0) >> strip_shift) + 1;
+        strip_bits.assign((column_strips + row_strips) * strip_words, 0);
+        for (std::size_t k = 0; k < n; ++k) {
+            mark_strips(k, order_bounds[k], true);
+        }
+    }
+
     // Slot k of the four arrays of touching.
     void set_slot_bounds(std::size_t k, const DeviceBox& b) {
         const bool empty = b.empty();
@@ -949,7 +1012,7 @@ struct Renderer::Impl {
         if (!seen.ready || loose_left || seen.epoch != file.journal_epoch() ||
             seen.rows != rows.data() || seen.count != rows.size() ||
             shown.segments.size() != rows.size() || by_row.size() != rows.size() ||
-            row_slot.size() != rows.size()) {
+            row_slot.size() != rows.size() || !(strip_frame == space.clip_pixels)) {
             return false;
         }
         const auto listed = file.changes_since(seen.epoch, seen.revision);
@@ -1013,6 +1076,8 @@ struct Renderer::Impl {
             const DeviceBox b = by_row[i].bounds;
             add_damage(damage, state.bounds);
             add_damage(damage, b);
+            mark_strips(k, state.bounds, false);
+            mark_strips(k, b, true);
             state.bounds = b;
             order_bounds[k] = b;
             order_entries[k] = by_row[i].entry;
@@ -1021,14 +1086,13 @@ struct Renderer::Impl {
         return true;
     }
 
-    // The segments of order whose bounds meet d (not empty), in order, and their entries. A
-    // rectangle meets a few dozen segments of a thousand: the boxes are tested 16 at a time
-    // into a bit mask (SSE2 where there is SSE2), and a group without a hit costs one test.
-    void touching(const DeviceBox& d, std::span<const Segment* const> order,
-                  std::vector<const Segment*>& out, std::vector<CacheEntry*>& out_entries) {
-        out.clear();
-        out_entries.clear();
-        const std::size_t n = order.size();
+    // take(k) for each place k of the order whose bounds meet d (not empty), in order. A
+    // rectangle meets a few dozen segments of a thousand: inside the frame its candidates come
+    // from the strips (index_strips); elsewhere the boxes are tested 16 at a time into a bit
+    // mask (SSE2 where there is SSE2), and a group without a hit costs one test.
+    template <class Take>
+    void touching(const DeviceBox& d, Take&& take_one) {
+        const std::size_t n = order_bounds.size();
         const int* x0 = bounds_x0.data();
         const int* y0 = bounds_y0.data();
         const int* x1 = bounds_x1.data();
@@ -1045,11 +1109,36 @@ struct Renderer::Impl {
         };
         const auto take = [&](std::size_t k, std::uint32_t bits) {
             for (; bits != 0; bits &= bits - 1) {
-                const std::size_t i = k + static_cast<std::size_t>(std::countr_zero(bits));
-                out.push_back(order[i]);
-                out_entries.push_back(order_entries[i]);
+                take_one(k + static_cast<std::size_t>(std::countr_zero(bits)));
             }
         };
+        int c0 = 0;
+        int c1 = -1;
+        int r0 = 0;
+        int r1 = -1;
+        if (strip_words == (n + 63) / 64 && d.x0 >= strip_frame.x0 && d.x1 <= strip_frame.x1 &&
+            d.y0 >= strip_frame.y0 && d.y1 <= strip_frame.y1 && strips_of(d, c0, c1, r0, r1)) {
+            // Inside the frame (as damage is): the candidates of the strips, tested exactly.
+            const std::uint64_t* columns = strip_bits.data();
+            const std::uint64_t* rows = columns + column_strips * strip_words;
+            for (std::size_t w = 0; w < strip_words; ++w) {
+                std::uint64_t across = 0;
+                for (int c = c0; c <= c1; ++c) {
+                    across |= columns[static_cast<std::size_t>(c) * strip_words + w];
+                }
+                std::uint64_t up = 0;
+                for (int r = r0; r <= r1; ++r) {
+                    up |= rows[static_cast<std::size_t>(r) * strip_words + w];
+                }
+                for (std::uint64_t bits = across & up; bits != 0; bits &= bits - 1) {
+                    const std::size_t i = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                    if ((x0[i] <= d.x1) & (d.x0 <= x1[i]) & (y0[i] <= d.y1) & (d.y0 <= y1[i])) {
+                        take_one(i);
+                    }
+                }
+            }
+            return;
+        }
         std::size_t k = 0;
 #if defined(__SSE2__)
         const __m128i left = _mm_set1_epi32(d.x0);
@@ -1208,6 +1297,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         damage.clear();
         s.refresh(file, *space, view, rows, now);
         whole = s.bounds_in_order(rows, now);
+        s.index_strips(space->clip_pixels);
         now.whole = whole;
         can_patch =
             s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
@@ -1232,8 +1322,6 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         // (add_damage merges those that do), so they can then be drawn on several threads.
         const PixelView pixels = target.view();
         s.stats = RenderStats{false, 0, 0, 0, 1};
-        std::vector<const Segment*>& touching = s.touching_rows;
-        std::vector<Impl::CacheEntry*>& entries = s.touching_entries;
         s.patches.clear();
         s.patch_rows.clear();
         s.patch_art.clear();
@@ -1241,18 +1329,20 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             if (d.empty()) {
                 continue;
             }
-            s.touching(d, order, touching, entries);
-            s.patches.push_back({d, s.patch_rows.size(), touching.size()});
+            const std::size_t first = s.patch_rows.size();
             // Segments that stayed as they were are drawn from their line art, where they have
             // some: only its runs that meet d.
-            for (std::size_t k = 0; k < touching.size(); ++k) {
-                s.patch_rows.push_back(touching[k]);
-                s.patch_art.push_back(
-                    entries[k] ? s.art_of(*entries[k], file, *space, view, *touching[k]) : nullptr);
-            }
+            s.touching(d, [&](std::size_t k) {
+                const Segment& row = *order[k];
+                Impl::CacheEntry* e = s.order_entries[k];
+                s.patch_rows.push_back(&row);
+                s.patch_art.push_back(e ? s.art_of(*e, file, *space, view, row) : nullptr);
+            });
+            const std::size_t count = s.patch_rows.size() - first;
+            s.patches.push_back({d, first, count});
             ++s.stats.damaged_rects;
             s.stats.damaged_pixels += static_cast<std::size_t>(area(d));
-            s.stats.segments_drawn += touching.size();
+            s.stats.segments_drawn += count;
         }
         const auto draw_patch = [&](unsigned i) {
             const Impl::Patch& patch = s.patches[i];
