@@ -81,13 +81,15 @@ std::uint64_t next_epoch() {
 DisplayFile::Journal::Journal() : epoch_(next_epoch()) {}
 
 DisplayFile::Journal::Journal(const Journal& other)
-    : epoch_(next_epoch()), base_(other.base_), rows_(other.rows_), after_(other.after_) {}
+    : epoch_(next_epoch()), base_(other.base_), rows_(other.rows_), after_(other.after_),
+      last_joins_(other.last_joins_) {}
 
 DisplayFile::Journal& DisplayFile::Journal::operator=(const Journal& other) {
     if (this != &other) {
         rows_ = other.rows_;
         after_ = other.after_;
         base_ = other.base_;
+        last_joins_ = other.last_joins_;
     }
     epoch_ = next_epoch();
     return *this;
@@ -95,7 +97,7 @@ DisplayFile::Journal& DisplayFile::Journal::operator=(const Journal& other) {
 
 DisplayFile::Journal::Journal(Journal&& other) noexcept
     : epoch_(next_epoch()), base_(other.base_), rows_(std::move(other.rows_)),
-      after_(std::move(other.after_)) {
+      after_(std::move(other.after_)), last_joins_(other.last_joins_) {
     other.epoch_ = next_epoch();
     other.restart(after_.empty() ? base_ : after_.back());
 }
@@ -105,6 +107,7 @@ DisplayFile::Journal& DisplayFile::Journal::operator=(Journal&& other) noexcept 
         base_ = other.base_;
         rows_ = std::move(other.rows_);
         after_ = std::move(other.after_);
+        last_joins_ = other.last_joins_;
         other.epoch_ = next_epoch();
         other.restart(after_.empty() ? base_ : after_.back());
     }
@@ -112,11 +115,12 @@ DisplayFile::Journal& DisplayFile::Journal::operator=(Journal&& other) noexcept 
     return *this;
 }
 
-void DisplayFile::Journal::note(std::size_t row, std::uint64_t revision) noexcept {
-    if (!rows_.empty() && rows_.back() == row) {
+void DisplayFile::Journal::note(std::size_t row, std::uint64_t revision, Entry entry) noexcept {
+    if (entry == Entry::JoinLast && last_joins_ && !rows_.empty() && rows_.back() == row) {
         after_.back() = revision;
         return;
     }
+    last_joins_ = entry == Entry::JoinLast;
     if (rows_.size() == journal_capacity) {
         // The oldest half goes: the revision after it becomes the base.
         constexpr auto half = static_cast<std::ptrdiff_t>(journal_capacity / 2);
@@ -141,6 +145,7 @@ void DisplayFile::Journal::restart(std::uint64_t revision) noexcept {
     rows_.clear();
     after_.clear();
     base_ = revision;
+    last_joins_ = false;
 }
 
 std::optional<std::span<const std::size_t>>
@@ -164,14 +169,14 @@ DisplayFile::Journal::since(std::uint64_t epoch, std::uint64_t revision) const {
 
 // ---- revisions --------------------------------------------------------------------------
 
-void DisplayFile::touch(Segment& row) {
+void DisplayFile::touch(Segment& row, Entry entry) {
     row.revision = next_revision();
     revision_ = row.revision;
-    journal_.note(static_cast<std::size_t>(&row - rows_.data()), revision_);
+    journal_.note(static_cast<std::size_t>(&row - rows_.data()), revision_, entry);
 }
 
-void DisplayFile::touch_contents(Segment& row) {
-    touch(row);
+void DisplayFile::touch_contents(Segment& row, Entry entry) {
+    touch(row, entry);
     row.contents_revision = row.revision;
 }
 
@@ -303,7 +308,7 @@ void DisplayFile::new_frame() {
         current_ = AttributeState{};
     }
     revision_ = next_revision();
-    journal_.note(zero, revision_);
+    journal_.note(zero, revision_, Entry::New);
 }
 
 // Removes a row's instructions and pool values and shifts the rows that follow down.
@@ -395,7 +400,8 @@ void DisplayFile::append(const Instruction& instruction) {
     store_.push_back(instruction); // strong guarantee of push_back
     Segment& row = rows_.back();
     ++row.size;
-    touch_contents(row);
+    // Building a segment appends many instructions to it in a row: one entry for all.
+    touch_contents(row, Entry::JoinLast);
 }
 
 template <class Op>

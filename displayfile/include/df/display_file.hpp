@@ -159,9 +159,10 @@ public:
     // once, and a listed row may not have changed: compare revisions); row positions and the
     // table's rows are then those of that revision. std::nullopt when the journal cannot say:
     // another epoch, a revision it never saw or no longer remembers (it keeps the last
-    // journal_capacity changes, and forgets the half oldest when full), or a change of the
-    // table since (a segment created, closed, deleted or renamed: the journal restarts). The
-    // span lasts until the next mutating call.
+    // journal_capacity changes, and forgets the half oldest when full; appends to one segment
+    // in a row count as one change, which answers for the last of them only), or a change of
+    // the table since (a segment created, closed, deleted or renamed: the journal restarts).
+    // The span lasts until the next mutating call.
     std::optional<std::span<const std::size_t>> changes_since(std::uint64_t epoch,
                                                               std::uint64_t revision) const {
         return journal_.since(epoch, revision);
@@ -173,8 +174,9 @@ public:
     friend bool operator==(const DisplayFile& a, const DisplayFile& b);
 
 private:
-    // The rows touched since a base revision, one entry per change (consecutive changes of
-    // one row share an entry, which then holds the last revision).
+    // The rows touched since a base revision, one entry per change (appends to one segment in
+    // a row share an entry, which then holds the last revision).
+    enum class Entry : std::uint8_t { New, JoinLast };
     class Journal {
     public:
         Journal();
@@ -185,8 +187,10 @@ private:
         ~Journal() = default;
 
         std::uint64_t epoch() const { return epoch_; }
-        // Row `row` changed, and the file's revision is now `revision`.
-        void note(std::size_t row, std::uint64_t revision) noexcept;
+        // Row `row` changed, and the file's revision is now `revision`; JoinLast: into the last
+        // entry when it is the same row's and was noted JoinLast too (its revision is then no
+        // longer answered for).
+        void note(std::size_t row, std::uint64_t revision, Entry entry) noexcept;
         // Nothing before `revision` is known any more.
         void restart(std::uint64_t revision) noexcept;
         std::optional<std::span<const std::size_t>> since(std::uint64_t epoch,
@@ -197,11 +201,12 @@ private:
         std::uint64_t base_ = 0;           // the revision before the first entry
         std::vector<std::size_t> rows_;    // row positions, oldest first
         std::vector<std::uint64_t> after_; // the file's revision after each entry's change
+        bool last_joins_ = false;          // the last entry takes JoinLast notes of its row
     };
 
     Segment& settable_row(SegmentName name);
-    void touch(Segment& row);
-    void touch_contents(Segment& row);
+    void touch(Segment& row, Entry entry = Entry::New);
+    void touch_contents(Segment& row, Entry entry = Entry::New);
     void remove_contents(std::size_t position);
     std::size_t position_of(std::uint64_t order) const;
     void append(const Instruction& instruction);

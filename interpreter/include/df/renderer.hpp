@@ -29,6 +29,9 @@ struct RenderStats {
     std::size_t damaged_rects = 0; // incremental: the rectangles redrawn
     std::size_t damaged_pixels = 0;
     std::size_t segments_drawn = 0; // segment walks into the frame
+    // incremental: what changed came from the display file's journal (a pass over the rows
+    // that changed, not over every row)
+    bool from_journal = false;
     unsigned threads = 1;
 };
 

@@ -685,6 +685,7 @@ struct Renderer::Impl {
         pipeline::draw_segments_banded(file, view.background, space, order, target,
                                        DeviceBox{0, 0, target.width - 1, target.height - 1});
         stats.full = true;
+        stats.from_journal = false;
         stats.damaged_rects = 0;
         stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
         stats.segments_drawn = order.size();
@@ -758,6 +759,7 @@ struct Renderer::Impl {
             std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; });
         stats.threads = whole ? 1 : bands;
         stats.full = true;
+        stats.from_journal = false;
         stats.damaged_rects = 0;
         stats.damaged_pixels = static_cast<std::size_t>(target.width) * target.height;
         stats.segments_drawn = walks.load();
@@ -929,7 +931,8 @@ struct Renderer::Impl {
     }
 
     // Sets (or clears) place k's bit in the strips its box meets.
-    void mark_strips(std::size_t k, const DeviceBox& b, bool set) {
+    enum class Mark : std::uint8_t { Set, Clear };
+    void mark_strips(std::size_t k, const DeviceBox& b, Mark how) {
         int c0 = 0;
         int c1 = -1;
         int r0 = 0;
@@ -941,7 +944,7 @@ struct Renderer::Impl {
         const std::uint64_t bit = std::uint64_t{1} << (k % 64);
         const auto mark = [&](std::size_t strip) {
             std::uint64_t& w = strip_bits[strip * strip_words + word];
-            w = set ? w | bit : w & ~bit;
+            w = how == Mark::Set ? w | bit : w & ~bit;
         };
         for (int c = c0; c <= c1; ++c) {
             mark(static_cast<std::size_t>(c));
@@ -965,7 +968,7 @@ struct Renderer::Impl {
         const auto row_strips = static_cast<std::size_t>((frame.y1 - frame.y0) >> strip_shift) + 1;
         strip_bits.assign((column_strips + row_strips) * strip_words, 0);
         for (std::size_t k = 0; k < n; ++k) {
-            mark_strips(k, order_bounds[k], true);
+            mark_strips(k, order_bounds[k], Mark::Set);
         }
     }
 
@@ -1076,8 +1079,8 @@ struct Renderer::Impl {
             const DeviceBox b = by_row[i].bounds;
             add_damage(damage, state.bounds);
             add_damage(damage, b);
-            mark_strips(k, state.bounds, false);
-            mark_strips(k, b, true);
+            mark_strips(k, state.bounds, Mark::Clear);
+            mark_strips(k, b, Mark::Set);
             state.bounds = b;
             order_bounds[k] = b;
             order_entries[k] = by_row[i].entry;
@@ -1321,7 +1324,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         // on this thread (finding line art may record it); the rectangles do not overlap
         // (add_damage merges those that do), so they can then be drawn on several threads.
         const PixelView pixels = target.view();
-        s.stats = RenderStats{false, 0, 0, 0, 1};
+        s.stats = RenderStats{false, 0, 0, 0, journaled, 1};
         s.patches.clear();
         s.patch_rows.clear();
         s.patch_art.clear();
