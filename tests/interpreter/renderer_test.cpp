@@ -609,3 +609,148 @@ TEST_CASE("Damaged rectangles drawn on two threads equal a full redraw") {
     }
     CHECK(parallel > 10);
 }
+
+TEST_CASE("Frames patched from the journal equal a full redraw across files, copies and moves") {
+    // The renderer asks the display file's journal what changed since its last frame: handed
+    // other files, copies of one (the same revisions, another history), a file moved into or
+    // out of, a burst of more edits than the journal keeps, a full render or bounds under
+    // another view between two frames, it must take the full pass; edits of transforms,
+    // highlight, segment 0's contents are patched; visibility and priority moves in the
+    // drawing order, create, delete and rename fall back.
+    const std::uint64_t seed = 909;
+    std::mt19937_64 rng(seed);
+    const int segments = 40;
+    std::vector<df::DisplayFile> files(3);
+    for (df::DisplayFile& file : files) {
+        for (int s = 1; s <= segments; ++s) {
+            file.create_segment(s);
+            random_contents(file, rng, 200, 150);
+            file.close_segment();
+        }
+    }
+    const df::View view = view_of(200, 150);
+    df::View other = view_of(200, 150);
+    other.background = df::colors::blue;
+    for (const unsigned threads : {1u, 2u}) {
+        df::Renderer renderer(df::RenderOptions{threads, df::Incremental::On});
+        std::size_t current = 0;
+        int journaled = 0;
+        for (int frame = 0; frame < 160; ++frame) {
+            CAPTURE(seed, threads, frame);
+            df::DisplayFile* file = &files[current];
+            const auto edit = [&](df::DisplayFile& f) {
+                const df::SegmentName n = 1 + static_cast<df::SegmentName>(rng() % segments);
+                const bool exists = f.contains(n);
+                switch (rng() % 10) {
+                case 0:
+                case 1:
+                case 2:
+                    if (exists) {
+                        f.set_transform(n, df::Transform2D::rotate_about(
+                                               static_cast<double>(rng() % 360), {100, 75}));
+                    }
+                    break;
+                case 3:
+                    if (exists) {
+                        f.set_highlighting(n, rng() % 2 ? df::Highlighting::On
+                                                        : df::Highlighting::Off);
+                    }
+                    break;
+                case 4:
+                    if (exists) {
+                        f.set_visibility(n, rng() % 2 ? df::Visibility::Visible
+                                                      : df::Visibility::Invisible);
+                    }
+                    break;
+                case 5:
+                    if (exists) {
+                        f.set_priority(n, static_cast<double>(rng() % 3) / 2);
+                    }
+                    break;
+                case 6:
+                    f.new_frame();
+                    random_contents(f, rng, 200, 150); // into segment 0
+                    break;
+                case 7:
+                    if (rng() % 3 == 0) {
+                        if (exists) {
+                            f.delete_segment(n);
+                        } else {
+                            f.create_segment(n);
+                            random_contents(f, rng, 200, 150);
+                            f.close_segment();
+                        }
+                    }
+                    break;
+                case 8:
+                    if (exists && rng() % 3 == 0 && !f.contains(n + 100)) {
+                        f.rename_segment(n, n + 100);
+                        f.rename_segment(n + 100, n);
+                    }
+                    break;
+                default:
+                    if (exists) {
+                        f.set_transform(
+                            n, df::Transform2D::translate(static_cast<double>(rng() % 11) - 5, 0));
+                    }
+                    break;
+                }
+            };
+            switch (rng() % 16) {
+            case 0: // another file
+                current = (current + 1 + rng() % 2) % files.size();
+                file = &files[current];
+                break;
+            case 1: { // a copy of this one, shown in its place (the same revisions)
+                const std::size_t to = (current + 1) % files.size();
+                files[to] = files[current];
+                current = to;
+                file = &files[current];
+                break;
+            }
+            case 2: { // this one moved into another; the moved-from one shown once, then refilled
+                const std::size_t to = (current + 1) % files.size();
+                files[to] = std::move(files[current]);
+                df::Framebuffer expected;
+                df::render(files[current], view, expected);
+                REQUIRE(renderer.render_frame(files[current], view) == expected);
+                files[current] = files[to];
+                current = to;
+                file = &files[current];
+                break;
+            }
+            case 3: // more edits than the journal keeps
+                for (int e = 0; e < 300; ++e) {
+                    const df::SegmentName n = 1 + (e * 7) % segments;
+                    if (file->contains(n)) {
+                        file->set_transform(
+                            n, df::Transform2D::translate(static_cast<double>(e % 5), 0));
+                    }
+                }
+                break;
+            case 4: { // the renderer used for something else between two frames
+                df::Framebuffer elsewhere;
+                renderer.render(*file, other, elsewhere);
+                df::Framebuffer plain;
+                df::render(*file, other, plain);
+                REQUIRE(elsewhere == plain);
+                break;
+            }
+            case 5:
+                (void)renderer.bounds(*file, other, 1 + static_cast<df::SegmentName>(rng() % 5));
+                break;
+            default:
+                break;
+            }
+            const int edits = static_cast<int>(rng() % 4);
+            for (int e = 0; e < edits; ++e) {
+                edit(*file);
+            }
+            df::Framebuffer expected;
+            df::render(*file, view, expected);
+            REQUIRE(renderer.render_frame(*file, view) == expected);
+            journaled += renderer.last_stats().from_journal ? 1 : 0;
+        }
+        CHECK(journaled > 40); // the journal's path was really taken
+    }
+}
