@@ -248,6 +248,46 @@ void add_damage(std::vector<DeviceBox>& damage, DeviceBox box) {
     damage.push_back(box);
 }
 
+// n >= 1 copies of v from p on, with the same pixels of `ahead` asked for writing while they are
+// stored: 16 pixels (a cache line's worth) a step, the last step overlapping the one before.
+// One pass for both costs W7 ~50 k fewer instructions a frame than fill_pixels' 8 a step and
+// a loop of prefetches.
+void clear_row(std::uint32_t* p, int n, std::uint32_t v, const std::uint32_t* ahead) {
+    if (n < 16) {
+        __builtin_prefetch(ahead, 1);
+        __builtin_prefetch(ahead + n - 1, 1);
+        raster::fill_pixels(p, n, v);
+        return;
+    }
+    const auto store16 = [v](std::uint32_t* q) {
+        q[0] = v;
+        q[1] = v;
+        q[2] = v;
+        q[3] = v;
+        q[4] = v;
+        q[5] = v;
+        q[6] = v;
+        q[7] = v;
+        q[8] = v;
+        q[9] = v;
+        q[10] = v;
+        q[11] = v;
+        q[12] = v;
+        q[13] = v;
+        q[14] = v;
+        q[15] = v;
+    };
+    int i = 0;
+    for (; i + 16 <= n; i += 16) {
+        __builtin_prefetch(ahead + i, 1);
+        store16(p + i);
+    }
+    __builtin_prefetch(ahead + n - 1, 1);
+    if (i < n) {
+        store16(p + n - 16);
+    }
+}
+
 // What a buffer shows of one segment.
 struct SegmentState {
     SegmentName name = 0;
@@ -989,7 +1029,8 @@ struct Renderer::Impl {
         bool ready = false;
         std::uint64_t epoch = 0;
         std::uint64_t revision = 0;
-        const Segment* rows = nullptr;
+        // Where its rows were (an address kept as a number: the file may be gone since).
+        std::uintptr_t rows = 0;
         std::size_t count = 0;
     };
     Seen seen;
@@ -1013,9 +1054,10 @@ struct Renderer::Impl {
                             const View& view, std::span<const Segment> rows,
                             std::vector<DeviceBox>& damage) {
         if (!seen.ready || loose_left || seen.epoch != file.journal_epoch() ||
-            seen.rows != rows.data() || seen.count != rows.size() ||
-            shown.segments.size() != rows.size() || by_row.size() != rows.size() ||
-            row_slot.size() != rows.size() || !(strip_frame == space.clip_pixels)) {
+            seen.rows != reinterpret_cast<std::uintptr_t>(rows.data()) ||
+            seen.count != rows.size() || shown.segments.size() != rows.size() ||
+            by_row.size() != rows.size() || row_slot.size() != rows.size() ||
+            !(strip_frame == space.clip_pixels)) {
             return false;
         }
         const auto listed = file.changes_since(seen.epoch, seen.revision);
@@ -1309,7 +1351,8 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         }
     }
     const std::span<const Segment* const> order = s.frame_order;
-    s.seen = {true, file.journal_epoch(), file.revision(), rows.data(), rows.size()};
+    s.seen = {true, file.journal_epoch(), file.revision(),
+              reinterpret_cast<std::uintptr_t>(rows.data()), rows.size()};
     long long damaged_area = 0;
     for (DeviceBox& d : damage) {
         d = intersect(d, space->clip_pixels);
@@ -1366,12 +1409,14 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
             for (int y = d.y0; y <= std::min(d.y1, d.y0 + rows_ahead - 1); ++y) {
                 prefetch_row(y);
             }
-            for (int y = d.y0; y <= d.y1; ++y) {
-                if (y + rows_ahead <= d.y1) {
-                    prefetch_row(y + rows_ahead);
-                }
-                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, columns,
-                                    view.background.argb);
+            const std::uint32_t background = view.background.argb;
+            int y = d.y0;
+            for (; y + rows_ahead <= d.y1; ++y) {
+                clear_row(pixels.row(height - 1 - y) + d.x0, columns, background,
+                          pixels.row(height - 1 - y - rows_ahead) + d.x0);
+            }
+            for (; y <= d.y1; ++y) {
+                raster::fill_pixels(pixels.row(height - 1 - y) + d.x0, columns, background);
             }
             pipeline::draw_segments(
                 file, view.background, *space,
