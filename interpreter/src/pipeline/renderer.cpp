@@ -278,9 +278,16 @@ void clear_row(std::uint32_t* p, int n, std::uint32_t v, const std::uint32_t* ah
         q[15] = v;
     };
     int i = 0;
-    for (; i + 16 <= n; i += 16) {
+    for (; i + 32 <= n; i += 32) {
+        __builtin_prefetch(ahead + i, 1);
+        __builtin_prefetch(ahead + i + 16, 1);
+        store16(p + i);
+        store16(p + i + 16);
+    }
+    if (i + 16 <= n) {
         __builtin_prefetch(ahead + i, 1);
         store16(p + i);
+        i += 16;
     }
     __builtin_prefetch(ahead + n - 1, 1);
     if (i < n) {
