@@ -81,13 +81,14 @@ std::uint64_t next_epoch() {
 DisplayFile::Journal::Journal() : epoch_(next_epoch()) {}
 
 DisplayFile::Journal::Journal(const Journal& other)
-    : epoch_(next_epoch()), base_(other.base_), rows_(other.rows_), after_(other.after_),
-      last_joins_(other.last_joins_) {}
+    : epoch_(next_epoch()), base_(other.base_), count_(other.count_), rows_(other.rows_),
+      after_(other.after_), last_joins_(other.last_joins_) {}
 
 DisplayFile::Journal& DisplayFile::Journal::operator=(const Journal& other) {
     if (this != &other) {
         rows_ = other.rows_;
         after_ = other.after_;
+        count_ = other.count_;
         base_ = other.base_;
         last_joins_ = other.last_joins_;
     }
@@ -96,54 +97,59 @@ DisplayFile::Journal& DisplayFile::Journal::operator=(const Journal& other) {
 }
 
 DisplayFile::Journal::Journal(Journal&& other) noexcept
-    : epoch_(next_epoch()), base_(other.base_), rows_(std::move(other.rows_)),
+    : epoch_(next_epoch()), base_(other.base_), count_(other.count_), rows_(std::move(other.rows_)),
       after_(std::move(other.after_)), last_joins_(other.last_joins_) {
     other.epoch_ = next_epoch();
-    other.restart(after_.empty() ? base_ : after_.back());
+    other.rows_.clear();
+    other.after_.clear();
+    other.restart(count_ == 0 ? base_ : after_[count_ - 1]);
 }
 
 DisplayFile::Journal& DisplayFile::Journal::operator=(Journal&& other) noexcept {
     if (this != &other) {
         base_ = other.base_;
+        count_ = other.count_;
         rows_ = std::move(other.rows_);
         after_ = std::move(other.after_);
         last_joins_ = other.last_joins_;
         other.epoch_ = next_epoch();
-        other.restart(after_.empty() ? base_ : after_.back());
+        other.rows_.clear();
+        other.after_.clear();
+        other.restart(count_ == 0 ? base_ : after_[count_ - 1]);
     }
     epoch_ = next_epoch();
     return *this;
 }
 
-void DisplayFile::Journal::note(std::size_t row, std::uint64_t revision, Entry entry) noexcept {
-    if (entry == Entry::JoinLast && last_joins_ && !rows_.empty() && rows_.back() == row) {
-        after_.back() = revision;
-        return;
-    }
-    last_joins_ = entry == Entry::JoinLast;
-    if (rows_.size() == journal_capacity) {
-        // The oldest half goes: the revision after it becomes the base.
-        constexpr auto half = static_cast<std::ptrdiff_t>(journal_capacity / 2);
-        base_ = after_[journal_capacity / 2 - 1];
-        rows_.erase(rows_.begin(), rows_.begin() + half);
-        after_.erase(after_.begin(), after_.begin() + half);
-    }
-    if (rows_.capacity() < journal_capacity || after_.capacity() < journal_capacity) {
+void DisplayFile::Journal::note_making_room(std::size_t row, std::uint64_t revision,
+                                            Entry entry) noexcept {
+    if (rows_.size() != journal_capacity || after_.size() != journal_capacity) {
         try {
-            rows_.reserve(journal_capacity);
-            after_.reserve(journal_capacity);
+            rows_.resize(journal_capacity);
+            after_.resize(journal_capacity);
         } catch (...) {
+            rows_.clear();
+            after_.clear();
             restart(revision); // without room, nothing older can be answered for
             return;
         }
     }
-    rows_.push_back(row); // cannot throw: reserved
-    after_.push_back(revision);
+    if (count_ == journal_capacity) {
+        // The oldest half goes: the revision after it becomes the base.
+        constexpr std::size_t half = journal_capacity / 2;
+        base_ = after_[half - 1];
+        std::copy(rows_.begin() + half, rows_.end(), rows_.begin());
+        std::copy(after_.begin() + half, after_.end(), after_.begin());
+        count_ = half;
+    }
+    rows_[count_] = row;
+    after_[count_] = revision;
+    ++count_;
+    last_joins_ = entry == Entry::JoinLast;
 }
 
 void DisplayFile::Journal::restart(std::uint64_t revision) noexcept {
-    rows_.clear();
-    after_.clear();
+    count_ = 0;
     base_ = revision;
     last_joins_ = false;
 }
@@ -155,8 +161,8 @@ DisplayFile::Journal::since(std::uint64_t epoch, std::uint64_t revision) const {
     }
     // Revisions come from per-thread blocks, so they need not rise along the journal: the
     // entry is found by equality, from the newest back (a recent revision is a short search).
-    const std::span<const std::size_t> rows(rows_);
-    for (std::size_t k = after_.size(); k-- > 0;) {
+    const std::span<const std::size_t> rows(rows_.data(), count_);
+    for (std::size_t k = count_; k-- > 0;) {
         if (after_[k] == revision) {
             return rows.subspan(k + 1);
         }

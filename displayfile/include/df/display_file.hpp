@@ -190,18 +190,37 @@ private:
         // Row `row` changed, and the file's revision is now `revision`; JoinLast: into the last
         // entry when it is the same row's and was noted JoinLast too (its revision is then no
         // longer answered for).
-        void note(std::size_t row, std::uint64_t revision, Entry entry) noexcept;
+        // Inline, since every append notes: a few instructions while the journal has room.
+        void note(std::size_t row, std::uint64_t revision, Entry entry) noexcept {
+            if (entry == Entry::JoinLast && last_joins_ && rows_[count_ - 1] == row) {
+                after_[count_ - 1] = revision;
+                return;
+            }
+            if (count_ < rows_.size()) {
+                rows_[count_] = row;
+                after_[count_] = revision;
+                ++count_;
+                last_joins_ = entry == Entry::JoinLast;
+                return;
+            }
+            note_making_room(row, revision, entry);
+        }
         // Nothing before `revision` is known any more.
         void restart(std::uint64_t revision) noexcept;
         std::optional<std::span<const std::size_t>> since(std::uint64_t epoch,
                                                           std::uint64_t revision) const;
 
     private:
+        void note_making_room(std::size_t row, std::uint64_t revision, Entry entry) noexcept;
+
         std::uint64_t epoch_ = 0;
-        std::uint64_t base_ = 0;           // the revision before the first entry
-        std::vector<std::size_t> rows_;    // row positions, oldest first
-        std::vector<std::uint64_t> after_; // the file's revision after each entry's change
-        bool last_joins_ = false;          // the last entry takes JoinLast notes of its row
+        std::uint64_t base_ = 0; // the revision before the first entry
+        // The entries, oldest first: count_ of them in two arrays of journal_capacity (allocated
+        // at the first change): row positions, and the file's revision after each change.
+        std::size_t count_ = 0;
+        std::vector<std::size_t> rows_;
+        std::vector<std::uint64_t> after_;
+        bool last_joins_ = false; // the last entry (there is one) takes JoinLast notes of its row
     };
 
     Segment& settable_row(SegmentName name);
