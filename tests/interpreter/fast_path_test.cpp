@@ -1094,3 +1094,132 @@ TEST_CASE("stroke_shape of polylines inside the clip box, or nearly, draws the r
         REQUIRE(fast == reference);
     }
 }
+
+namespace {
+
+// The prepared vertices of points (each |coordinate| < 2^30) for stroke_prepared.
+std::vector<df::raster::PreparedVertex> prepared(const std::vector<Point>& points,
+                                                 LineAlgorithm algorithm) {
+    std::vector<df::raster::PreparedVertex> vertices(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        vertices[i].x = static_cast<std::int32_t>(std::floor(points[i].x));
+        vertices[i].y = static_cast<std::int32_t>(std::floor(points[i].y));
+    }
+    for (std::size_t i = 0; i + 1 < vertices.size(); ++i) {
+        df::raster::prepare_line(vertices[i], vertices[i + 1], algorithm);
+    }
+    return vertices;
+}
+
+} // namespace
+
+TEST_CASE("Prepared polylines draw stroke_shape's pixels in any clip box, cut at any edge or "
+          "corner") {
+    const std::uint64_t seed = 20261213;
+    SplitMix64 random{seed};
+    const Framebuffer start = background();
+    int inside = 0;
+    int long_lines = 0;
+    for (int i = 0; i < 20000; ++i) {
+        // The whole canvas, a box inside it (a damaged rectangle), or a box over its edges.
+        DeviceBox clip;
+        switch (random.range(0, 3)) {
+        case 0:
+            clip = {0, 0, canvas_width - 1, canvas_height - 1};
+            break;
+        case 1: {
+            const int x0 = random.range(-4, canvas_width);
+            const int y0 = random.range(-4, canvas_height);
+            clip = {x0, y0, random.range(x0 - 1, canvas_width + 4),
+                    random.range(y0 - 1, canvas_height + 4)};
+            break;
+        }
+        default:
+            clip = small_clip(random);
+            break;
+        }
+        const auto count = static_cast<std::size_t>(random.range(1, 30));
+        std::vector<Point> points(count);
+        if (random.range(0, 1) == 0) {
+            // A jagged star as W6 draws them, centred anywhere near the box (its edges and
+            // corners included), or inside it.
+            Point centre = point_at_edge(random, clip);
+            double reach = random.uniform(0, 30);
+            if (random.range(0, 1) == 0 && !clip.empty()) {
+                centre = {(clip.x0 + clip.x1 + 1) / 2.0, (clip.y0 + clip.y1 + 1) / 2.0};
+                reach = random.uniform(0, std::min(clip.x1 - clip.x0, clip.y1 - clip.y0) / 2.0);
+            }
+            const double turn = random.uniform(0, 6.3);
+            for (std::size_t k = 0; k < count; ++k) {
+                const double radius = random.uniform(0, reach);
+                const double angle =
+                    turn + 6.283185307179586 * static_cast<double>(k) / static_cast<double>(count);
+                points[k] = {centre.x + radius * std::cos(angle),
+                             centre.y + radius * std::sin(angle)};
+            }
+        } else {
+            // Lines between points at the box's edges and corners, horizontal, vertical,
+            // diagonal or with a tie now and then, some of 2^14 steps or more.
+            for (std::size_t k = 0; k < count; ++k) {
+                points[k] = point_at_edge(random, clip);
+                if (k > 0) {
+                    switch (random.range(0, 7)) {
+                    case 0:
+                        points[k].y = points[k - 1].y;
+                        break;
+                    case 1:
+                        points[k].x = points[k - 1].x;
+                        break;
+                    case 2: {
+                        const double d = std::floor(random.uniform(-40, 40));
+                        points[k] = {std::floor(points[k - 1].x) + d,
+                                     std::floor(points[k - 1].y) +
+                                         (random.range(0, 1) ? d : -d / 2)};
+                        break;
+                    }
+                    default:
+                        break;
+                    }
+                }
+            }
+        }
+        if (count > 2 && random.range(0, 3) == 0) {
+            points.back() = points.front();
+        }
+        const Color color{0xFF000000u | static_cast<std::uint32_t>(random.next() & 0xFFFFFF)};
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        const std::vector<df::raster::PreparedVertex> vertices = prepared(points, algorithm);
+        for (std::size_t k = 0; k + 1 < vertices.size(); ++k) {
+            long_lines += vertices[k].form == df::raster::PreparedForm::Long;
+        }
+
+        Framebuffer expected = start;
+        Canvas expected_canvas(expected.view(), clip);
+        df::raster::stroke_shape(expected_canvas, points, PolylineClosure::Open,
+                                 Stroke{color, 0xFFFF, 1, algorithm});
+
+        Framebuffer across = start;
+        Canvas across_canvas(across.view(), clip);
+        df::raster::stroke_prepared(across_canvas, vertices, color.argb, algorithm,
+                                    df::raster::Containment::Across);
+
+        CAPTURE(seed, i, count, algorithm == LineAlgorithm::Dda, clip.x0, clip.y0, clip.x1,
+                clip.y1);
+        REQUIRE(across == expected);
+        // Against the box within the canvas, which a Canvas keeps.
+        const DeviceBox& visible = across_canvas.clip();
+        const bool all_inside = std::all_of(vertices.begin(), vertices.end(), [&](const auto& v) {
+            return visible.contains(v.x, v.y);
+        });
+        if (all_inside) {
+            ++inside;
+            Framebuffer contained = start;
+            Canvas contained_canvas(contained.view(), clip);
+            df::raster::stroke_prepared(contained_canvas, vertices, color.argb, algorithm,
+                                        df::raster::Containment::Inside);
+            REQUIRE(contained == expected);
+        }
+    }
+    CHECK(inside > 1000);
+    CHECK(long_lines > 1000);
+}

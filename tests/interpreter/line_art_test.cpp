@@ -276,3 +276,84 @@ TEST_CASE("Line art keeps a drawing of connected lines as runs of a few segments
     CHECK(art.runs[0].box.x1 == 40);
     CHECK(art.runs[2].box.x1 == 100);
 }
+
+TEST_CASE("Line art of colours and polylines, recorded without the walk, is the walk's recording") {
+    const std::uint64_t seed = 7;
+    std::mt19937_64 rng(seed);
+    CAPTURE(seed);
+    const df::View view = frame_view();
+    const auto space = df::pipeline::device_space(view);
+    REQUIRE(space);
+    const auto same = [](const df::pipeline::LineArt& a, const df::pipeline::LineArt& b) {
+        if (a.points.size() != b.points.size() || a.runs.size() != b.runs.size()) {
+            return false;
+        }
+        for (std::size_t i = 0; i < a.points.size(); ++i) {
+            const auto& p = a.points[i];
+            const auto& q = b.points[i];
+            if (p.x != q.x || p.y != q.y || p.walk != q.walk || p.form != q.form) {
+                return false;
+            }
+        }
+        for (std::size_t i = 0; i < a.runs.size(); ++i) {
+            const auto& r = a.runs[i];
+            const auto& s = b.runs[i];
+            if (r.first != s.first || r.count != s.count || r.argb != s.argb ||
+                r.algorithm != s.algorithm || !(r.box == s.box)) {
+                return false;
+            }
+        }
+        return true;
+    };
+    for (int trial = 0; trial < 500; ++trial) {
+        // W6's stars and other polylines (some beyond the frame, some far beyond the range a
+        // recording keeps), in several colours; the same segment with a final instruction the
+        // direct path leaves to the walk (a line algorithm that changes nothing after the
+        // last polyline).
+        df::DisplayFile direct;
+        df::DisplayFile walked;
+        for (df::DisplayFile* file : {&direct, &walked}) {
+            file->create_segment(1);
+        }
+        const int shapes = 1 + static_cast<int>(rng() % 4);
+        for (int k = 0; k < shapes; ++k) {
+            const df::Color color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+            const bool coloured = rng() % 3 != 0;
+            std::vector<Point> p(2 + rng() % 60);
+            const double far = rng() % 50 == 0 ? 2e9 : 1.0;
+            const Point centre{static_cast<double>(rng() % 240) - 40,
+                               static_cast<double>(rng() % 200) - 40};
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                const double radius = far * static_cast<double>(20 + rng() % 41);
+                const double angle =
+                    6.283185307179586 * static_cast<double>(i) / static_cast<double>(p.size());
+                p[i] = {centre.x + radius * std::cos(angle), centre.y + radius * std::sin(angle)};
+            }
+            if (rng() % 2 == 0) {
+                p.push_back(p.front());
+            }
+            for (df::DisplayFile* file : {&direct, &walked}) {
+                if (coloured) {
+                    file->set_color(color);
+                }
+                file->polyline(p);
+            }
+        }
+        walked.set_line_algorithm(df::LineAlgorithm::Bresenham);
+        for (df::DisplayFile* file : {&direct, &walked}) {
+            file->close_segment();
+        }
+        const df::Transform2D to_device = space->window_to_device * random_transform(rng);
+        df::pipeline::LineArt from_direct;
+        df::pipeline::LineArt from_walk;
+        const bool kept =
+            df::pipeline::record_line_art(direct.view(*direct.segment(1)), to_device,
+                                          view.background, space->clip_rect, from_direct);
+        const bool walk_kept =
+            df::pipeline::record_line_art(walked.view(*walked.segment(1)), to_device,
+                                          view.background, space->clip_rect, from_walk);
+        CAPTURE(trial);
+        REQUIRE(kept == walk_kept);
+        REQUIRE(same(from_direct, from_walk));
+    }
+}

@@ -1,4 +1,5 @@
-// LineArt: recording a segment's opaque solid 1-pixel strokes in runs, and drawing them again.
+// LineArt: recording a segment's opaque solid 1-pixel strokes in runs of prepared walks, and
+// drawing them again.
 #include "pipeline/line_art.hpp"
 
 #include "pipeline/device_space.hpp"
@@ -7,12 +8,27 @@
 #include <cmath>
 #include <span>
 #include <string_view>
+#include <variant>
 
 namespace df::pipeline {
 
 namespace {
 
-// The Sink of a recording walk: strokes become runs, anything else ends the recording.
+// Whether both coordinates lie strictly inside ±2^30 (false for NaN): what a prepared vertex
+// holds.
+bool inside_prepared_range(Point p) {
+    constexpr double limit = raster::prepared_coordinate_limit;
+    return std::fabs(p.x) < limit && std::fabs(p.y) < limit;
+}
+
+// floor(v) for |v| < 2^30 (pixel_of there), without std::floor's library call.
+std::int32_t floor_to_int32(double v) {
+    const auto truncated = static_cast<std::int32_t>(v);
+    return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+}
+
+// The Sink of a recording walk: strokes become runs, anything else ends the recording. Also
+// fed point by point by record_line_art's direct path (begin, point, end).
 class LineArtRecorder {
 public:
     explicit LineArtRecorder(LineArt& art) : art_(art) {}
@@ -27,33 +43,64 @@ public:
     }
     void shape(std::span<const Point> points, raster::PolylineClosure closure,
                const raster::Stroke& stroke) {
-        if (!ok_ || points.empty()) {
+        if (!begin(points.size(), stroke)) {
             return;
+        }
+        for (const Point& p : points) {
+            point(p);
+        }
+        end(closure);
+    }
+
+    // A polyline of `count` points in `stroke` follows (false: nothing to record, or the
+    // recording failed).
+    bool begin(std::size_t count, const raster::Stroke& stroke) {
+        if (!ok_ || count == 0) {
+            return false;
         }
         if (!raster::thin_opaque_solid(stroke) ||
-            !std::all_of(points.begin(), points.end(), raster::inside_exact_range) ||
-            art_.points.size() + points.size() + 1 > max_line_art_points) {
+            art_.points.size() + count + 1 > max_line_art_points) {
             fail();
+            return false;
+        }
+        argb_ = stroke.color.argb;
+        algorithm_ = stroke.algorithm;
+        count_ = 0;
+        return true;
+    }
+    void point(Point p) {
+        if (!inside_prepared_range(p)) {
+            fail();
+        }
+        if (!ok_) {
             return;
         }
-        // A line that goes on from the end of the last run, in its colour, extends it (a
-        // drawing of line instructions from the pen); else the points start a run.
-        if (!continues_last_run(points[0], stroke)) {
-            start_run(points[0], stroke);
+        raster::PreparedVertex v;
+        v.x = floor_to_int32(p.x);
+        v.y = floor_to_int32(p.y);
+        if (count_++ == 0) {
+            // A line that goes on from the end of the last run, in its colour, extends it (a
+            // drawing of line instructions from the pen); else the points start a run.
+            first_ = v;
+            if (!continues_last_run(v)) {
+                start_run(v);
+            }
+            return;
         }
         // Runs share their end points: a full run's last point starts the next.
-        for (const Point& p : points.subspan(1)) {
-            if (art_.runs.back().count == line_art_run + 1) {
-                start_run(art_.points.back(), stroke);
-            }
-            art_.points.push_back(p);
-            ++art_.runs.back().count;
+        if (art_.runs.back().count == line_art_run + 1) {
+            start_run(art_.points.back());
+        }
+        append(v);
+    }
+    void end(raster::PolylineClosure closure) {
+        if (!ok_) {
+            return;
         }
         open_run_ = true;
-        if (closure == raster::PolylineClosure::Closed && points.size() >= 2) {
-            start_run(points.back(), stroke);
-            art_.points.push_back(points[0]);
-            ++art_.runs.back().count;
+        if (closure == raster::PolylineClosure::Closed && count_ >= 2) {
+            start_run(art_.points.back());
+            append(first_);
             open_run_ = false; // its end is the first point, not the pen
         }
     }
@@ -70,30 +117,79 @@ public:
     void boundary(Point, Color, const raster::Paint&) { fail(); }
 
 private:
-    bool continues_last_run(Point first, const raster::Stroke& stroke) const {
+    bool continues_last_run(const raster::PreparedVertex& first) const {
         if (art_.runs.empty() || !open_run_) {
             return false;
         }
         const LineArt::Run& last = art_.runs.back();
-        const Point end = art_.points.back();
-        return last.argb == stroke.color.argb && last.algorithm == stroke.algorithm &&
-               end.x == first.x && end.y == first.y;
+        const raster::PreparedVertex& end = art_.points.back();
+        return last.argb == argb_ && last.algorithm == algorithm_ && end.x == first.x &&
+               end.y == first.y;
     }
-    void start_run(Point first, const raster::Stroke& stroke) {
+    void start_run(raster::PreparedVertex first) {
         LineArt::Run run;
         run.first = static_cast<std::uint32_t>(art_.points.size());
         run.count = 1;
-        run.argb = stroke.color.argb;
-        run.algorithm = stroke.algorithm;
+        run.argb = argb_;
+        run.algorithm = algorithm_;
+        first.walk = 0;
+        first.form = raster::PreparedForm::Fine;
         art_.points.push_back(first);
         art_.runs.push_back(run);
+    }
+    // The run's next vertex: the line from its last one set up.
+    void append(const raster::PreparedVertex& v) {
+        raster::prepare_line(art_.points.back(), v, algorithm_);
+        art_.points.push_back(v);
+        ++art_.runs.back().count;
     }
     void fail() { ok_ = false; }
 
     LineArt& art_;
     bool ok_ = true;
     bool open_run_ = false; // the last run ends where a following line would start
+    std::uint32_t argb_ = 0;
+    LineAlgorithm algorithm_ = LineAlgorithm::Bresenham;
+    std::size_t count_ = 0;        // points of the polyline so far
+    raster::PreparedVertex first_; // its first point
 };
+
+// The segment recorded without the walk when it holds only colours (and pick ids) and
+// polylines: each point mapped by to_device.apply as the walk's device_points maps it, in the
+// stroke the walk would give it from the default state. False when it holds anything else
+// (nothing recorded yet then).
+bool record_polylines(const SegmentView& segment, const Transform2D& to_device,
+                      LineArtRecorder& recorder) {
+    for (const Instruction& instruction : segment.instructions) {
+        if (!std::holds_alternative<op::SetColor>(instruction) &&
+            !std::holds_alternative<op::Polyline>(instruction) &&
+            !std::holds_alternative<op::SetPickId>(instruction)) {
+            return false;
+        }
+    }
+    const AttributeState initial{};
+    raster::Stroke stroke{initial.color, line_style_mask(initial.line_style, initial.line_pattern),
+                          static_cast<int>(initial.line_width), initial.line_algorithm};
+    for (const Instruction& instruction : segment.instructions) {
+        if (const auto* color = std::get_if<op::SetColor>(&instruction)) {
+            stroke.color = color->color;
+        } else if (const auto* polyline = std::get_if<op::Polyline>(&instruction)) {
+            const std::span<const double> values = segment[polyline->points];
+            const std::size_t count = values.size() / 2;
+            if (!recorder.begin(count, stroke)) {
+                if (!recorder.ok()) {
+                    return true;
+                }
+                continue;
+            }
+            for (std::size_t i = 0; i < count; ++i) {
+                recorder.point(to_device.apply({values[2 * i], values[2 * i + 1]}));
+            }
+            recorder.end(raster::PolylineClosure::Open);
+        }
+    }
+    return true;
+}
 
 } // namespace
 
@@ -101,25 +197,27 @@ bool record_line_art(const SegmentView& segment, const Transform2D& to_device, C
                      const clip::ClipRect& visible, LineArt& art) {
     art.clear();
     LineArtRecorder recorder(art);
-    SegmentWalker walker(segment, to_device, background, visible, recorder);
-    for (std::size_t i = 0; i < segment.instructions.size() && recorder.ok(); i += 64) {
-        walker.walk(i, i + 64);
+    if (!record_polylines(segment, to_device, recorder)) {
+        SegmentWalker walker(segment, to_device, background, visible, recorder);
+        for (std::size_t i = 0; i < segment.instructions.size() && recorder.ok(); i += 64) {
+            walker.walk(i, i + 64);
+        }
     }
     if (!recorder.ok()) {
         art.clear();
         return false;
     }
     for (LineArt::Run& run : art.runs) {
-        const Point* p = art.points.data() + run.first;
-        double x0 = p[0].x, x1 = p[0].x, y0 = p[0].y, y1 = p[0].y;
+        const raster::PreparedVertex* p = art.points.data() + run.first;
+        raster::DeviceBox box{p[0].x, p[0].y, p[0].x, p[0].y};
         for (std::uint32_t i = 1; i < run.count; ++i) {
-            x0 = std::min(x0, p[i].x);
-            x1 = std::max(x1, p[i].x);
-            y0 = std::min(y0, p[i].y);
-            y1 = std::max(y1, p[i].y);
+            box.x0 = std::min(box.x0, p[i].x);
+            box.x1 = std::max(box.x1, p[i].x);
+            box.y0 = std::min(box.y0, p[i].y);
+            box.y1 = std::max(box.y1, p[i].y);
         }
         // A Bresenham or DDA walk stays inside the box of its end pixels.
-        run.box = {pixel_of(x0), pixel_of(y0), pixel_of(x1), pixel_of(y1)};
+        run.box = box;
     }
     return true;
 }
@@ -129,15 +227,18 @@ void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
     if (clip.empty()) {
         return;
     }
-    const Point* points = art.points.data();
+    const raster::PreparedVertex* points = art.points.data();
     for (const LineArt::Run& run : art.runs) {
         const raster::DeviceBox& b = run.box;
         if (b.x1 < clip.x0 || b.x0 > clip.x1 || b.y1 < clip.y0 || b.y0 > clip.y1) {
             continue;
         }
-        raster::stroke_shape(canvas, std::span<const Point>(points + run.first, run.count),
-                             raster::PolylineClosure::Open,
-                             raster::Stroke{Color{run.argb}, 0xFFFF, 1, run.algorithm});
+        const bool inside =
+            b.x0 >= clip.x0 && b.x1 <= clip.x1 && b.y0 >= clip.y0 && b.y1 <= clip.y1;
+        raster::stroke_prepared(
+            canvas, std::span<const raster::PreparedVertex>(points + run.first, run.count),
+            run.argb, run.algorithm,
+            inside ? raster::Containment::Inside : raster::Containment::Across);
     }
 }
 
@@ -150,7 +251,7 @@ void prefetch_line_art(const LineArt& art) {
         }
     };
     prefetch(art.runs.data(), art.runs.size() * sizeof(LineArt::Run));
-    prefetch(art.points.data(), art.points.size() * sizeof(Point));
+    prefetch(art.points.data(), art.points.size() * sizeof(raster::PreparedVertex));
 }
 
 DeviceBounds bounds_of(const LineArt& art, const DeviceSpace& space) {

@@ -919,6 +919,82 @@ void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const
     }
 }
 
+// The visible steps of a line set up as in clipped_fine_walk (sign masks, x_major all ones
+// when |dx| >= |dy|, steps < fine_walk_limit, `toward` all ones when the tie goes towards a),
+// walked from the first of them: clipped_fine_walk after its set-up, shared with the prepared
+// lines of line art.
+[[gnu::always_inline]] inline void clipped_fine_steps(std::uint32_t* bottom, std::ptrdiff_t stride,
+                                                      const DeviceBox& box, std::int64_t ax,
+                                                      std::int64_t ay, std::int64_t x_negative,
+                                                      std::int64_t y_negative, std::int64_t x_major,
+                                                      std::int64_t steps, std::int64_t rise,
+                                                      std::uint64_t toward, std::uint32_t value) {
+    // v·(-1) when the mask is all ones, v when it is 0.
+    const auto signed_by = [](std::int64_t v, std::int64_t negative) {
+        return (v ^ negative) - negative;
+    };
+    // The distances along x (in steps of sign dx) from a to the box's two sides: walking
+    // towards smaller coordinates the high side comes first. Likewise along y.
+    const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
+        return lo ^ ((lo ^ hi) & negative);
+    };
+    const std::int64_t x_first = signed_by(nearer(box.x0, box.x1, x_negative) - ax, x_negative);
+    const std::int64_t x_last = signed_by(nearer(box.x1, box.x0, x_negative) - ax, x_negative);
+    const std::int64_t y_first = signed_by(nearer(box.y0, box.y1, y_negative) - ay, y_negative);
+    const std::int64_t y_last = signed_by(nearer(box.y1, box.y0, y_negative) - ay, y_negative);
+    // Along the major axis they bound the steps, along the minor axis the offsets: swapped by
+    // masks when x is the major axis.
+    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
+    };
+    const std::int64_t first_major = pick(y_first, x_first);
+    const std::int64_t last_major = pick(y_last, x_last);
+    const std::int64_t offset_lo = pick(x_first, y_first);
+    const std::int64_t offset_hi = pick(x_last, y_last);
+    if (offset_lo > rise || offset_hi < 0) {
+        return; // the line's box misses the clip box across its minor axis
+    }
+    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
+    const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
+    const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
+                                                 (reciprocal.half_over_steps & toward));
+    // A horizontal or vertical line (step 0) has offset 0 all along, inside the box here: any
+    // positive divisor then leaves the bounds below (at most 0) and above (at least 1) alone.
+    const std::int64_t divisor = step + (step == 0);
+    // offset_lo <= 0 gives a numerator of at most -A: a quotient of at most 0 (truncation).
+    const std::int64_t reach = std::max<std::int64_t>(offset_lo, 0) << fine_fraction_bits;
+    const std::int64_t first_minor = (reach - start + divisor - 1) / divisor;
+    const std::int64_t within = (std::min(offset_hi, rise) + 1) << fine_fraction_bits;
+    const std::int64_t last_minor = (within - start - 1) / divisor;
+    const std::int64_t first = std::max({first_major, first_minor, std::int64_t{0}});
+    const std::int64_t last = std::min({last_major, last_minor, steps});
+    if (first > last) {
+        return;
+    }
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const std::ptrdiff_t major_delta = y_delta ^ swap;
+    const std::ptrdiff_t minor_delta = x_delta ^ swap;
+    // Addresses as integers (wrapping): the line's start may lie far outside the buffer.
+    const auto bytes = [](std::int64_t pixels) {
+        return static_cast<std::uintptr_t>(pixels) * sizeof(std::uint32_t);
+    };
+    const std::uintptr_t origin = reinterpret_cast<std::uintptr_t>(bottom) + bytes(ax) -
+                                  bytes(ay) * static_cast<std::uintptr_t>(stride);
+    const std::uintptr_t q = origin + bytes(first) * static_cast<std::uintptr_t>(major_delta);
+    const auto last_offset = static_cast<std::int64_t>(
+        static_cast<std::uint64_t>(start + last * step) >> fine_fraction_bits);
+    auto* const end = reinterpret_cast<std::uint32_t*>(
+        origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
+        bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
+    assert(box.contains(static_cast<int>(ax + signed_by(pick(last_offset, last), x_negative)),
+                        static_cast<int>(ay + signed_by(pick(last, last_offset), y_negative))));
+    fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
+                     static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
+                     end, value);
+}
+
 // The visible steps of the opaque solid 1-pixel line from pixel (ax, ay) to pixel (bx, by)
 // (|coordinates| <= 2^40 + 1, fewer than fine_walk_limit steps) inside box, walked by the
 // 44-bit walk of opaque_walk_memory from its first visible step. Its state at step k is
@@ -944,74 +1020,12 @@ bool clipped_fine_walk(std::uint32_t* bottom, std::ptrdiff_t stride, const Devic
     if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
         return false;
     }
-    // v·(-1) when the mask is all ones, v when it is 0.
-    const auto signed_by = [](std::int64_t v, std::int64_t negative) {
-        return (v ^ negative) - negative;
-    };
-    // The distances along x (in steps of sign dx) from a to the box's two sides: walking
-    // towards smaller coordinates the high side comes first. Likewise along y.
-    const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
-        return lo ^ ((lo ^ hi) & negative);
-    };
-    const std::int64_t x_first = signed_by(nearer(box.x0, box.x1, x_negative) - ax, x_negative);
-    const std::int64_t x_last = signed_by(nearer(box.x1, box.x0, x_negative) - ax, x_negative);
-    const std::int64_t y_first = signed_by(nearer(box.y0, box.y1, y_negative) - ay, y_negative);
-    const std::int64_t y_last = signed_by(nearer(box.y1, box.y0, y_negative) - ay, y_negative);
-    // Along the major axis they bound the steps, along the minor axis the offsets: swapped by
-    // masks when x is the major axis.
-    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
-        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
-    };
-    const std::int64_t first_major = pick(y_first, x_first);
-    const std::int64_t last_major = pick(y_last, x_last);
-    const std::int64_t offset_lo = pick(x_first, y_first);
-    const std::int64_t offset_hi = pick(x_last, y_last);
-    if (offset_lo > rise || offset_hi < 0) {
-        return true; // the line's box misses the clip box across its minor axis
-    }
     // The tie goes towards a when a has the larger major (Bresenham) or minor (DDA) coordinate.
     const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
     const auto toward = static_cast<std::uint64_t>(
         (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
-    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
-    const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
-    const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
-                                                 (reciprocal.half_over_steps & toward));
-    // A horizontal or vertical line (step 0) has offset 0 all along, inside the box here: any
-    // positive divisor then leaves the bounds below (at most 0) and above (at least 1) alone.
-    const std::int64_t divisor = step + (step == 0);
-    // offset_lo <= 0 gives a numerator of at most -A: a quotient of at most 0 (truncation).
-    const std::int64_t reach = std::max<std::int64_t>(offset_lo, 0) << fine_fraction_bits;
-    const std::int64_t first_minor = (reach - start + divisor - 1) / divisor;
-    const std::int64_t within = (std::min(offset_hi, rise) + 1) << fine_fraction_bits;
-    const std::int64_t last_minor = (within - start - 1) / divisor;
-    const std::int64_t first = std::max({first_major, first_minor, std::int64_t{0}});
-    const std::int64_t last = std::min({last_major, last_minor, steps});
-    if (first > last) {
-        return true;
-    }
-    const std::ptrdiff_t x_delta = x_negative | 1;
-    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
-    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
-    const std::ptrdiff_t major_delta = y_delta ^ swap;
-    const std::ptrdiff_t minor_delta = x_delta ^ swap;
-    // Addresses as integers (wrapping): the line's start may lie far outside the buffer.
-    const auto bytes = [](std::int64_t pixels) {
-        return static_cast<std::uintptr_t>(pixels) * sizeof(std::uint32_t);
-    };
-    const std::uintptr_t origin = reinterpret_cast<std::uintptr_t>(bottom) + bytes(ax) -
-                                  bytes(ay) * static_cast<std::uintptr_t>(stride);
-    const std::uintptr_t q = origin + bytes(first) * static_cast<std::uintptr_t>(major_delta);
-    const auto last_offset = static_cast<std::int64_t>(
-        static_cast<std::uint64_t>(start + last * step) >> fine_fraction_bits);
-    auto* const end = reinterpret_cast<std::uint32_t*>(
-        origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
-        bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
-    assert(box.contains(static_cast<int>(ax + signed_by(pick(last_offset, last), x_negative)),
-                        static_cast<int>(ay + signed_by(pick(last, last_offset), y_negative))));
-    fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
-                     static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
-                     end, value);
+    clipped_fine_steps(bottom, stride, box, ax, ay, x_negative, y_negative, x_major, steps, rise,
+                       toward, value);
     return true;
 }
 
@@ -1083,6 +1097,109 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Prepared polylines (line art).
+
+// Cohen-Sutherland codes of vertex pixels against the clip box: 0 inside, else the sides it
+// lies beyond (bits: left, below, right, above in some order). Branch-free, as RegionCoder.
+class VertexCoder {
+public:
+#if defined(__SSE2__)
+    explicit VertexCoder(const DeviceBox& clip)
+        : low_(_mm_set_epi32(0, 0, clip.y0, clip.x0)),
+          high_(_mm_set_epi32(0, 0, clip.y1, clip.x1)) {}
+
+    unsigned operator()(const PreparedVertex& v) const {
+        const __m128i p = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&v));
+        const __m128i before = _mm_cmpgt_epi32(low_, p);
+        const __m128i after = _mm_cmpgt_epi32(p, high_);
+        return static_cast<unsigned>(
+            _mm_movemask_ps(_mm_castsi128_ps(_mm_unpacklo_epi64(before, after))));
+    }
+
+private:
+    __m128i low_;
+    __m128i high_;
+#else
+    explicit VertexCoder(const DeviceBox& clip) : clip_(clip) {}
+
+    unsigned operator()(const PreparedVertex& v) const {
+        return static_cast<unsigned>(v.x < clip_.x0) | static_cast<unsigned>(v.y < clip_.y0) << 1 |
+               static_cast<unsigned>(v.x > clip_.x1) << 2 |
+               static_cast<unsigned>(v.y > clip_.y1) << 3;
+    }
+
+private:
+    DeviceBox clip_;
+#endif
+};
+
+// The prepared walk's masks: all ones when the bit is set.
+[[gnu::always_inline]] inline std::int64_t walk_mask(std::uint32_t walk, int bit) {
+    return -static_cast<std::int64_t>((walk >> bit) & 1u);
+}
+
+// A line of 2^14 steps or more: the general clipped walk, as stroke_thin_opaque_shape draws it
+// (clipped_fine_walk refuses it).
+void stroke_long_prepared(Canvas& canvas, const PreparedVertex& a, const PreparedVertex& b,
+                          LineAlgorithm algorithm, std::uint32_t value) {
+    const LineWalk w = line_walk(a.x, a.y, b.x, b.y, algorithm);
+    const DeviceBox& clip = canvas.clip();
+    draw_opaque_steps(canvas, w, steps_inside(w, WideBox{clip.x0, clip.y0, clip.x1, clip.y1}),
+                      Color{value});
+}
+
+// The prepared line from a to b, both inside the clip box: opaque_walk_memory without its
+// set-up (a row fill for dy = 0, else the 44-bit walk).
+[[gnu::always_inline]] inline void walk_prepared(Canvas& canvas, std::uintptr_t base,
+                                                 std::ptrdiff_t stride, const PreparedVertex& a,
+                                                 const PreparedVertex& b, LineAlgorithm algorithm,
+                                                 std::uint32_t value) {
+    const auto address = [base, stride](std::int32_t x, std::int32_t y) {
+        return base + (static_cast<std::uintptr_t>(x) -
+                       static_cast<std::uintptr_t>(y) * static_cast<std::uintptr_t>(stride)) *
+                          sizeof(std::uint32_t);
+    };
+    const std::uint32_t walk = a.walk;
+    const std::uint64_t steps = walk & prepared_length_mask;
+    if (a.form != PreparedForm::Fine) {
+        if (a.form == PreparedForm::Horizontal) {
+            fill_pixels(reinterpret_cast<std::uint32_t*>(address(std::min(a.x, b.x), a.y)),
+                        static_cast<int>(steps) + 1, value);
+        } else {
+            stroke_long_prepared(canvas, a, b, algorithm, value);
+        }
+        return;
+    }
+    const std::uint64_t rise = (walk >> prepared_rise_shift) & prepared_length_mask;
+    const std::int64_t x_major = walk_mask(walk, 28);
+    const std::ptrdiff_t x_delta = walk_mask(walk, 29) | 1;
+    const std::ptrdiff_t y_delta = walk_mask(walk, 30) != 0 ? stride : -stride;
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const auto toward = static_cast<std::uint64_t>(walk_mask(walk, 31));
+    const ShortStepReciprocal reciprocal = fine_reciprocal(steps);
+    const std::uint64_t state =
+        (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
+    fine_walk_pixels(address(a.x, a.y), y_delta ^ swap, x_delta ^ swap, state,
+                     rise * reciprocal.unit, steps + 1,
+                     reinterpret_cast<std::uint32_t*>(address(b.x, b.y)), value);
+}
+
+// The prepared line from a to b, cut by the clip box: its visible steps.
+void cut_prepared(Canvas& canvas, std::uint32_t* bottom, std::ptrdiff_t stride,
+                  const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+                  std::uint32_t value) {
+    if (a.form == PreparedForm::Long) {
+        stroke_long_prepared(canvas, a, b, algorithm, value);
+        return;
+    }
+    const std::uint32_t walk = a.walk;
+    clipped_fine_steps(bottom, stride, canvas.clip(), a.x, a.y, walk_mask(walk, 29),
+                       walk_mask(walk, 30), walk_mask(walk, 28), walk & prepared_length_mask,
+                       (walk >> prepared_rise_shift) & prepared_length_mask,
+                       static_cast<std::uint64_t>(walk_mask(walk, 31)), value);
+}
+
 } // namespace
 
 void OpaqueLines::line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm,
@@ -1149,6 +1266,41 @@ void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure
     }
     int phase = 0;
     stroke_polyline(canvas, points, closure, stroke, phase);
+}
+
+void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                     LineAlgorithm algorithm, Containment containment) {
+    const DeviceBox& clip = canvas.clip();
+    if (clip.empty() || vertices.empty()) {
+        return;
+    }
+    if (vertices.size() == 1) {
+        canvas.plot(vertices[0].x, vertices[0].y, Color{argb});
+        return;
+    }
+    const std::ptrdiff_t stride = row_stride(canvas);
+    std::uint32_t* const bottom = canvas.row(0);
+    const auto base = reinterpret_cast<std::uintptr_t>(bottom);
+    const PreparedVertex* v = vertices.data();
+    const std::size_t lines = vertices.size() - 1;
+    if (containment == Containment::Inside) {
+        for (std::size_t i = 0; i < lines; ++i) {
+            assert(clip.contains(v[i].x, v[i].y) && clip.contains(v[i + 1].x, v[i + 1].y));
+            walk_prepared(canvas, base, stride, v[i], v[i + 1], algorithm, argb);
+        }
+        return;
+    }
+    const VertexCoder code_of(clip);
+    unsigned code_a = code_of(v[0]);
+    for (std::size_t i = 0; i < lines; ++i) {
+        const unsigned code_b = code_of(v[i + 1]);
+        if ((code_a | code_b) == 0) {
+            walk_prepared(canvas, base, stride, v[i], v[i + 1], algorithm, argb);
+        } else if ((code_a & code_b) == 0) {
+            cut_prepared(canvas, bottom, stride, v[i], v[i + 1], algorithm, argb);
+        }
+        code_a = code_b;
+    }
 }
 
 void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,

@@ -438,6 +438,78 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     return steps;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Prepared polylines: opaque solid 1-pixel lines between integer pixels whose walks are set up
+// once (line art keeps them between frames) and drawn into any clip box.
+
+// How a prepared line is drawn: the 44-bit walk, a row fill (dy = 0), or, for 2^14 steps or
+// more (never inside a frame), the general clipped walk.
+enum class PreparedForm : std::uint32_t { Fine, Horizontal, Long };
+
+// A vertex of a prepared polyline: its pixel, and the set-up of the walk of the line to the
+// next vertex (if any) that opaque_walk_memory would compute from the two pixels:
+//     walk = steps | rise << 14 | x_major << 28 | x_negative << 29 | y_negative << 30
+//            | toward << 31
+// (steps and rise only in the Fine and Horizontal forms; toward: the tie goes towards the
+// vertex). 16 bytes, as the device point it replaces.
+struct PreparedVertex {
+    std::int32_t x = 0;
+    std::int32_t y = 0;
+    std::uint32_t walk = 0;
+    PreparedForm form = PreparedForm::Fine;
+};
+
+// Vertex pixels lie in (-2^30, 2^30) (pixel_of's range), so that their differences fit in 32
+// bits and a vertex address is one product away.
+inline constexpr std::int32_t prepared_coordinate_limit = std::int32_t{1} << 30;
+
+inline constexpr int prepared_rise_shift = 14;
+inline constexpr std::uint32_t prepared_length_mask = (std::uint32_t{1} << 14) - 1;
+
+// Sets up a's walk and form for the line from a's pixel to b's. By masks, as
+// opaque_walk_memory: a recording prepares lines of unpredictable orientations.
+constexpr void prepare_line(PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm) {
+    const std::int64_t dx = std::int64_t{b.x} - a.x;
+    const std::int64_t dy = std::int64_t{b.y} - a.y;
+    const std::int64_t x_negative = dx >> 63;
+    const std::int64_t y_negative = dy >> 63;
+    const std::int64_t adx = (dx ^ x_negative) - x_negative;
+    const std::int64_t ady = (dy ^ y_negative) - y_negative;
+    const std::int64_t x_major = (ady - adx - 1) >> 63; // all ones when |dx| >= |dy|
+    const std::int64_t length_swap = (adx ^ ady) & x_major;
+    const std::int64_t steps = ady ^ length_swap;
+    const std::int64_t rise = adx ^ length_swap;
+    // As opaque_walk_memory: the tie goes towards a when the major (Bresenham) or minor (DDA)
+    // delta is negative.
+    const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
+    const std::int64_t toward =
+        (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap;
+    const std::uint32_t flags = (static_cast<std::uint32_t>(x_major) & 1u) << 28 |
+                                (static_cast<std::uint32_t>(x_negative) & 1u) << 29 |
+                                (static_cast<std::uint32_t>(y_negative) & 1u) << 30 |
+                                (static_cast<std::uint32_t>(toward) & 1u) << 31;
+    if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
+        a.walk = flags;
+        a.form = PreparedForm::Long;
+        return;
+    }
+    a.walk = static_cast<std::uint32_t>(steps) |
+             static_cast<std::uint32_t>(rise) << prepared_rise_shift | flags;
+    a.form = dy == 0 ? PreparedForm::Horizontal : PreparedForm::Fine;
+}
+
+// Where a prepared polyline lies against the clip box: Inside when every vertex is in it (the
+// caller knows it from a box; no vertex is then classified), else Across.
+enum class Containment : std::uint8_t { Inside, Across };
+
+// The pixels of stroke_shape(canvas, points, Open, Stroke{Color{argb}, 0xFFFF, 1, algorithm})
+// for points naming the vertices' pixels (one vertex: its pixel), the vertices prepared by
+// prepare_line with `algorithm`. Lines inside the clip box go straight to the pixel loop; a
+// line beyond one side costs a test of its vertices' codes; a cut line computes its first and
+// last visible steps from the prepared set-up.
+void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                     LineAlgorithm algorithm, Containment containment);
+
 // Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
 // whose end points both name pixels in the clip box is walked straight on the memory, with no
 // clipping set-up; any other goes to stroke_line. The pixels and the phase are stroke_line's
