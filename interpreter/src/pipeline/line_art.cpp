@@ -28,7 +28,7 @@ std::int32_t floor_to_int32(double v) {
 }
 
 // The Sink of a recording walk: strokes become runs, anything else ends the recording. Also
-// fed point by point by record_line_art's direct path (begin, point, end).
+// fed by record_line_art's direct path (add).
 class LineArtRecorder {
 public:
     explicit LineArtRecorder(LineArt& art) : art_(art) {}
@@ -43,64 +43,58 @@ public:
     }
     void shape(std::span<const Point> points, raster::PolylineClosure closure,
                const raster::Stroke& stroke) {
-        if (!begin(points.size(), stroke)) {
-            return;
-        }
-        for (const Point& p : points) {
-            point(p);
-        }
-        end(closure);
+        add(points.size(), stroke, closure, [points](std::size_t i) { return points[i]; });
     }
 
-    // A polyline of `count` points in `stroke` follows (false: nothing to record, or the
-    // recording failed).
-    bool begin(std::size_t count, const raster::Stroke& stroke) {
+    // A polyline of `count` points in `stroke`, point i being point_at(i).
+    template <class PointAt>
+    void add(std::size_t count, const raster::Stroke& stroke, raster::PolylineClosure closure,
+             PointAt&& point_at) {
         if (!ok_ || count == 0) {
-            return false;
+            return;
         }
-        if (!raster::thin_opaque_solid(stroke) ||
-            art_.points.size() + count + 1 > max_line_art_points) {
+        std::vector<raster::PreparedVertex>& points = art_.points;
+        if (!raster::thin_opaque_solid(stroke) || points.size() + count + 1 > max_line_art_points) {
             fail();
-            return false;
+            return;
         }
         argb_ = stroke.color.argb;
         algorithm_ = stroke.algorithm;
-        count_ = 0;
-        return true;
-    }
-    void point(Point p) {
-        if (!inside_prepared_range(p)) {
-            fail();
+        // Room for the points and the copies that start runs, so that no push below grows the
+        // vector (geometrically, as push_back would).
+        const std::size_t needed = points.size() + count + count / line_art_run + 2;
+        if (points.capacity() < needed) {
+            points.reserve(std::max(needed, 2 * points.capacity()));
         }
-        if (!ok_) {
+        raster::PreparedVertex first;
+        if (!vertex(point_at(0), first)) {
             return;
         }
-        raster::PreparedVertex v;
-        v.x = floor_to_int32(p.x);
-        v.y = floor_to_int32(p.y);
-        if (count_++ == 0) {
-            // A line that goes on from the end of the last run, in its colour, extends it (a
-            // drawing of line instructions from the pen); else the points start a run.
-            first_ = v;
-            if (!continues_last_run(v)) {
-                start_run(v);
+        // A line that goes on from the end of the last run, in its colour, extends it (a
+        // drawing of line instructions from the pen); else the points start a run.
+        if (!continues_last_run(first)) {
+            start_run(first);
+        }
+        const LineAlgorithm algorithm = algorithm_;
+        for (std::size_t i = 1; i < count; ++i) {
+            raster::PreparedVertex v;
+            if (!vertex(point_at(i), v)) {
+                return;
             }
-            return;
-        }
-        // Runs share their end points: a full run's last point starts the next.
-        if (art_.runs.back().count == line_art_run + 1) {
-            start_run(art_.points.back());
-        }
-        append(v);
-    }
-    void end(raster::PolylineClosure closure) {
-        if (!ok_) {
-            return;
+            // Runs share their end points: a full run's last point starts the next.
+            if (art_.runs.back().count == line_art_run + 1) {
+                start_run(points.back());
+            }
+            raster::prepare_line(points.back(), v, algorithm);
+            points.push_back(v);
+            ++art_.runs.back().count;
         }
         open_run_ = true;
-        if (closure == raster::PolylineClosure::Closed && count_ >= 2) {
-            start_run(art_.points.back());
-            append(first_);
+        if (closure == raster::PolylineClosure::Closed && count >= 2) {
+            start_run(points.back());
+            raster::prepare_line(points.back(), first, algorithm);
+            points.push_back(first);
+            ++art_.runs.back().count;
             open_run_ = false; // its end is the first point, not the pen
         }
     }
@@ -137,11 +131,15 @@ private:
         art_.points.push_back(first);
         art_.runs.push_back(run);
     }
-    // The run's next vertex: the line from its last one set up.
-    void append(const raster::PreparedVertex& v) {
-        raster::prepare_line(art_.points.back(), v, algorithm_);
-        art_.points.push_back(v);
-        ++art_.runs.back().count;
+    // The vertex of a device point; false (the recording failed) beyond ±2^30 or NaN.
+    bool vertex(Point p, raster::PreparedVertex& v) {
+        if (!inside_prepared_range(p)) {
+            fail();
+            return false;
+        }
+        v.x = floor_to_int32(p.x);
+        v.y = floor_to_int32(p.y);
+        return true;
     }
     void fail() { ok_ = false; }
 
@@ -150,8 +148,6 @@ private:
     bool open_run_ = false; // the last run ends where a following line would start
     std::uint32_t argb_ = 0;
     LineAlgorithm algorithm_ = LineAlgorithm::Bresenham;
-    std::size_t count_ = 0;        // points of the polyline so far
-    raster::PreparedVertex first_; // its first point
 };
 
 // The segment recorded without the walk when it holds only colours (and pick ids) and
@@ -175,17 +171,10 @@ bool record_polylines(const SegmentView& segment, const Transform2D& to_device,
             stroke.color = color->color;
         } else if (const auto* polyline = std::get_if<op::Polyline>(&instruction)) {
             const std::span<const double> values = segment[polyline->points];
-            const std::size_t count = values.size() / 2;
-            if (!recorder.begin(count, stroke)) {
-                if (!recorder.ok()) {
-                    return true;
-                }
-                continue;
-            }
-            for (std::size_t i = 0; i < count; ++i) {
-                recorder.point(to_device.apply({values[2 * i], values[2 * i + 1]}));
-            }
-            recorder.end(raster::PolylineClosure::Open);
+            recorder.add(values.size() / 2, stroke, raster::PolylineClosure::Open,
+                         [values, &to_device](std::size_t i) {
+                             return to_device.apply({values[2 * i], values[2 * i + 1]});
+                         });
         }
     }
     return true;
@@ -228,6 +217,7 @@ void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
         return;
     }
     const raster::PreparedVertex* points = art.points.data();
+    raster::PreparedCanvas prepared(canvas);
     for (const LineArt::Run& run : art.runs) {
         const raster::DeviceBox& b = run.box;
         if (b.x1 < clip.x0 || b.x0 > clip.x1 || b.y1 < clip.y0 || b.y0 > clip.y1) {
@@ -235,10 +225,9 @@ void draw_line_art(const LineArt& art, raster::Canvas& canvas) {
         }
         const bool inside =
             b.x0 >= clip.x0 && b.x1 <= clip.x1 && b.y0 >= clip.y0 && b.y1 <= clip.y1;
-        raster::stroke_prepared(
-            canvas, std::span<const raster::PreparedVertex>(points + run.first, run.count),
-            run.argb, run.algorithm,
-            inside ? raster::Containment::Inside : raster::Containment::Across);
+        prepared.stroke(std::span<const raster::PreparedVertex>(points + run.first, run.count),
+                        run.argb, run.algorithm,
+                        inside ? raster::Containment::Inside : raster::Containment::Across);
     }
 }
 

@@ -919,82 +919,6 @@ void stroke_inside(std::uint32_t* bottom, std::ptrdiff_t stride, std::span<const
     }
 }
 
-// The visible steps of a line set up as in clipped_fine_walk (sign masks, x_major all ones
-// when |dx| >= |dy|, steps < fine_walk_limit, `toward` all ones when the tie goes towards a),
-// walked from the first of them: clipped_fine_walk after its set-up, shared with the prepared
-// lines of line art.
-[[gnu::always_inline]] inline void clipped_fine_steps(std::uint32_t* bottom, std::ptrdiff_t stride,
-                                                      const DeviceBox& box, std::int64_t ax,
-                                                      std::int64_t ay, std::int64_t x_negative,
-                                                      std::int64_t y_negative, std::int64_t x_major,
-                                                      std::int64_t steps, std::int64_t rise,
-                                                      std::uint64_t toward, std::uint32_t value) {
-    // v·(-1) when the mask is all ones, v when it is 0.
-    const auto signed_by = [](std::int64_t v, std::int64_t negative) {
-        return (v ^ negative) - negative;
-    };
-    // The distances along x (in steps of sign dx) from a to the box's two sides: walking
-    // towards smaller coordinates the high side comes first. Likewise along y.
-    const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
-        return lo ^ ((lo ^ hi) & negative);
-    };
-    const std::int64_t x_first = signed_by(nearer(box.x0, box.x1, x_negative) - ax, x_negative);
-    const std::int64_t x_last = signed_by(nearer(box.x1, box.x0, x_negative) - ax, x_negative);
-    const std::int64_t y_first = signed_by(nearer(box.y0, box.y1, y_negative) - ay, y_negative);
-    const std::int64_t y_last = signed_by(nearer(box.y1, box.y0, y_negative) - ay, y_negative);
-    // Along the major axis they bound the steps, along the minor axis the offsets: swapped by
-    // masks when x is the major axis.
-    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
-        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
-    };
-    const std::int64_t first_major = pick(y_first, x_first);
-    const std::int64_t last_major = pick(y_last, x_last);
-    const std::int64_t offset_lo = pick(x_first, y_first);
-    const std::int64_t offset_hi = pick(x_last, y_last);
-    if (offset_lo > rise || offset_hi < 0) {
-        return; // the line's box misses the clip box across its minor axis
-    }
-    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
-    const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
-    const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
-                                                 (reciprocal.half_over_steps & toward));
-    // A horizontal or vertical line (step 0) has offset 0 all along, inside the box here: any
-    // positive divisor then leaves the bounds below (at most 0) and above (at least 1) alone.
-    const std::int64_t divisor = step + (step == 0);
-    // offset_lo <= 0 gives a numerator of at most -A: a quotient of at most 0 (truncation).
-    const std::int64_t reach = std::max<std::int64_t>(offset_lo, 0) << fine_fraction_bits;
-    const std::int64_t first_minor = (reach - start + divisor - 1) / divisor;
-    const std::int64_t within = (std::min(offset_hi, rise) + 1) << fine_fraction_bits;
-    const std::int64_t last_minor = (within - start - 1) / divisor;
-    const std::int64_t first = std::max({first_major, first_minor, std::int64_t{0}});
-    const std::int64_t last = std::min({last_major, last_minor, steps});
-    if (first > last) {
-        return;
-    }
-    const std::ptrdiff_t x_delta = x_negative | 1;
-    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
-    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
-    const std::ptrdiff_t major_delta = y_delta ^ swap;
-    const std::ptrdiff_t minor_delta = x_delta ^ swap;
-    // Addresses as integers (wrapping): the line's start may lie far outside the buffer.
-    const auto bytes = [](std::int64_t pixels) {
-        return static_cast<std::uintptr_t>(pixels) * sizeof(std::uint32_t);
-    };
-    const std::uintptr_t origin = reinterpret_cast<std::uintptr_t>(bottom) + bytes(ax) -
-                                  bytes(ay) * static_cast<std::uintptr_t>(stride);
-    const std::uintptr_t q = origin + bytes(first) * static_cast<std::uintptr_t>(major_delta);
-    const auto last_offset = static_cast<std::int64_t>(
-        static_cast<std::uint64_t>(start + last * step) >> fine_fraction_bits);
-    auto* const end = reinterpret_cast<std::uint32_t*>(
-        origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
-        bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
-    assert(box.contains(static_cast<int>(ax + signed_by(pick(last_offset, last), x_negative)),
-                        static_cast<int>(ay + signed_by(pick(last, last_offset), y_negative))));
-    fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
-                     static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
-                     end, value);
-}
-
 // The visible steps of the opaque solid 1-pixel line from pixel (ax, ay) to pixel (bx, by)
 // (|coordinates| <= 2^40 + 1, fewer than fine_walk_limit steps) inside box, walked by the
 // 44-bit walk of opaque_walk_memory from its first visible step. Its state at step k is
@@ -1020,12 +944,74 @@ bool clipped_fine_walk(std::uint32_t* bottom, std::ptrdiff_t stride, const Devic
     if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
         return false;
     }
+    // v·(-1) when the mask is all ones, v when it is 0.
+    const auto signed_by = [](std::int64_t v, std::int64_t negative) {
+        return (v ^ negative) - negative;
+    };
+    // The distances along x (in steps of sign dx) from a to the box's two sides: walking
+    // towards smaller coordinates the high side comes first. Likewise along y.
+    const auto nearer = [](std::int64_t lo, std::int64_t hi, std::int64_t negative) {
+        return lo ^ ((lo ^ hi) & negative);
+    };
+    const std::int64_t x_first = signed_by(nearer(box.x0, box.x1, x_negative) - ax, x_negative);
+    const std::int64_t x_last = signed_by(nearer(box.x1, box.x0, x_negative) - ax, x_negative);
+    const std::int64_t y_first = signed_by(nearer(box.y0, box.y1, y_negative) - ay, y_negative);
+    const std::int64_t y_last = signed_by(nearer(box.y1, box.y0, y_negative) - ay, y_negative);
+    // Along the major axis they bound the steps, along the minor axis the offsets: swapped by
+    // masks when x is the major axis.
+    const auto pick = [x_major](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major);
+    };
+    const std::int64_t first_major = pick(y_first, x_first);
+    const std::int64_t last_major = pick(y_last, x_last);
+    const std::int64_t offset_lo = pick(x_first, y_first);
+    const std::int64_t offset_hi = pick(x_last, y_last);
+    if (offset_lo > rise || offset_hi < 0) {
+        return true; // the line's box misses the clip box across its minor axis
+    }
     // The tie goes towards a when a has the larger major (Bresenham) or minor (DDA) coordinate.
     const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
     const auto toward = static_cast<std::uint64_t>(
         (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap);
-    clipped_fine_steps(bottom, stride, box, ax, ay, x_negative, y_negative, x_major, steps, rise,
-                       toward, value);
+    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
+    const auto step = static_cast<std::int64_t>(static_cast<std::uint64_t>(rise) * reciprocal.unit);
+    const auto start = static_cast<std::int64_t>((std::uint64_t{1} << (fine_fraction_bits - 1)) -
+                                                 (reciprocal.half_over_steps & toward));
+    // A horizontal or vertical line (step 0) has offset 0 all along, inside the box here: any
+    // positive divisor then leaves the bounds below (at most 0) and above (at least 1) alone.
+    const std::int64_t divisor = step + (step == 0);
+    // offset_lo <= 0 gives a numerator of at most -A: a quotient of at most 0 (truncation).
+    const std::int64_t reach = std::max<std::int64_t>(offset_lo, 0) << fine_fraction_bits;
+    const std::int64_t first_minor = (reach - start + divisor - 1) / divisor;
+    const std::int64_t within = (std::min(offset_hi, rise) + 1) << fine_fraction_bits;
+    const std::int64_t last_minor = (within - start - 1) / divisor;
+    const std::int64_t first = std::max({first_major, first_minor, std::int64_t{0}});
+    const std::int64_t last = std::min({last_major, last_minor, steps});
+    if (first > last) {
+        return true;
+    }
+    const std::ptrdiff_t x_delta = x_negative | 1;
+    const std::ptrdiff_t y_delta = y_negative != 0 ? stride : -stride; // dy < 0: one row down
+    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
+    const std::ptrdiff_t major_delta = y_delta ^ swap;
+    const std::ptrdiff_t minor_delta = x_delta ^ swap;
+    // Addresses as integers (wrapping): the line's start may lie far outside the buffer.
+    const auto bytes = [](std::int64_t pixels) {
+        return static_cast<std::uintptr_t>(pixels) * sizeof(std::uint32_t);
+    };
+    const std::uintptr_t origin = reinterpret_cast<std::uintptr_t>(bottom) + bytes(ax) -
+                                  bytes(ay) * static_cast<std::uintptr_t>(stride);
+    const std::uintptr_t q = origin + bytes(first) * static_cast<std::uintptr_t>(major_delta);
+    const auto last_offset = static_cast<std::int64_t>(
+        static_cast<std::uint64_t>(start + last * step) >> fine_fraction_bits);
+    auto* const end = reinterpret_cast<std::uint32_t*>(
+        origin + bytes(last) * static_cast<std::uintptr_t>(major_delta) +
+        bytes(last_offset) * static_cast<std::uintptr_t>(minor_delta));
+    assert(box.contains(static_cast<int>(ax + signed_by(pick(last_offset, last), x_negative)),
+                        static_cast<int>(ay + signed_by(pick(last, last_offset), y_negative))));
+    fine_walk_pixels(q, major_delta, minor_delta, static_cast<std::uint64_t>(start + first * step),
+                     static_cast<std::uint64_t>(step), static_cast<std::uint64_t>(last - first + 1),
+                     end, value);
     return true;
 }
 
@@ -1134,70 +1120,23 @@ private:
 #endif
 };
 
-// The prepared walk's masks: all ones when the bit is set.
-[[gnu::always_inline]] inline std::int64_t walk_mask(std::uint32_t walk, int bit) {
-    return -static_cast<std::int64_t>((walk >> bit) & 1u);
-}
-
 // A line of 2^14 steps or more: the general clipped walk, as stroke_thin_opaque_shape draws it
 // (clipped_fine_walk refuses it).
 void stroke_long_prepared(Canvas& canvas, const PreparedVertex& a, const PreparedVertex& b,
                           LineAlgorithm algorithm, std::uint32_t value) {
     const LineWalk w = line_walk(a.x, a.y, b.x, b.y, algorithm);
     const DeviceBox& clip = canvas.clip();
-    draw_opaque_steps(canvas, w, steps_inside(w, WideBox{clip.x0, clip.y0, clip.x1, clip.y1}),
-                      Color{value});
-}
-
-// The prepared line from a to b, both inside the clip box: opaque_walk_memory without its
-// set-up (a row fill for dy = 0, else the 44-bit walk).
-[[gnu::always_inline]] inline void walk_prepared(Canvas& canvas, std::uintptr_t base,
-                                                 std::ptrdiff_t stride, const PreparedVertex& a,
-                                                 const PreparedVertex& b, LineAlgorithm algorithm,
-                                                 std::uint32_t value) {
-    const auto address = [base, stride](std::int32_t x, std::int32_t y) {
-        return base + (static_cast<std::uintptr_t>(x) -
-                       static_cast<std::uintptr_t>(y) * static_cast<std::uintptr_t>(stride)) *
-                          sizeof(std::uint32_t);
-    };
-    const std::uint32_t walk = a.walk;
-    const std::uint64_t steps = walk & prepared_length_mask;
-    if (a.form != PreparedForm::Fine) {
-        if (a.form == PreparedForm::Horizontal) {
-            fill_pixels(reinterpret_cast<std::uint32_t*>(address(std::min(a.x, b.x), a.y)),
-                        static_cast<int>(steps) + 1, value);
-        } else {
-            stroke_long_prepared(canvas, a, b, algorithm, value);
-        }
+    const StepRange range = steps_inside(w, WideBox{clip.x0, clip.y0, clip.x1, clip.y1});
+    // draw_opaque_steps written out: a third caller would take it out of
+    // stroke_thin_opaque_shape, whose code W6 then runs slower (+5 k instructions a frame).
+    if (range.empty()) {
         return;
     }
-    const std::uint64_t rise = (walk >> prepared_rise_shift) & prepared_length_mask;
-    const std::int64_t x_major = walk_mask(walk, 28);
-    const std::ptrdiff_t x_delta = walk_mask(walk, 29) | 1;
-    const std::ptrdiff_t y_delta = walk_mask(walk, 30) != 0 ? stride : -stride;
-    const std::ptrdiff_t swap = (x_delta ^ y_delta) & x_major;
-    const auto toward = static_cast<std::uint64_t>(walk_mask(walk, 31));
-    const ShortStepReciprocal reciprocal = fine_reciprocal(steps);
-    const std::uint64_t state =
-        (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
-    fine_walk_pixels(address(a.x, a.y), y_delta ^ swap, x_delta ^ swap, state,
-                     rise * reciprocal.unit, steps + 1,
-                     reinterpret_cast<std::uint32_t*>(address(b.x, b.y)), value);
-}
-
-// The prepared line from a to b, cut by the clip box: its visible steps.
-void cut_prepared(Canvas& canvas, std::uint32_t* bottom, std::ptrdiff_t stride,
-                  const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
-                  std::uint32_t value) {
-    if (a.form == PreparedForm::Long) {
-        stroke_long_prepared(canvas, a, b, algorithm, value);
-        return;
+    if (w.steps < opaque_walk_limit) {
+        opaque_walk_steps(canvas, w, range, value);
+    } else {
+        draw_thin(canvas, w, range, Color{value}, 0xFFFF);
     }
-    const std::uint32_t walk = a.walk;
-    clipped_fine_steps(bottom, stride, canvas.clip(), a.x, a.y, walk_mask(walk, 29),
-                       walk_mask(walk, 30), walk_mask(walk, 28), walk & prepared_length_mask,
-                       (walk >> prepared_rise_shift) & prepared_length_mask,
-                       static_cast<std::uint64_t>(walk_mask(walk, 31)), value);
 }
 
 } // namespace
@@ -1268,25 +1207,137 @@ void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure
     stroke_polyline(canvas, points, closure, stroke, phase);
 }
 
-void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
-                     LineAlgorithm algorithm, Containment containment) {
+PreparedCanvas::PreparedCanvas(Canvas& canvas)
+    : canvas_(canvas), bottom_(canvas.height() >= 1 ? canvas.row(0) : nullptr),
+      stride_(row_stride(canvas)) {
+    // The box's sides in coordinates negated along a negative delta: the near side first.
     const DeviceBox& clip = canvas.clip();
+    near_x_ = {clip.x0, -std::int64_t{clip.x1}};
+    far_x_ = {clip.x1, -std::int64_t{clip.x0}};
+    near_y_ = {clip.y0, -std::int64_t{clip.y1}};
+    far_y_ = {clip.y1, -std::int64_t{clip.y0}};
+    // Direction d: bit 0 x major, bit 1 dx < 0, bit 2 dy < 0 (the walk's bits 28-30).
+    for (std::size_t d = 0; d < deltas_.size(); ++d) {
+        const std::ptrdiff_t x_delta = (d & 2) != 0 ? -1 : 1;
+        const std::ptrdiff_t y_delta = (d & 4) != 0 ? stride_ : -stride_; // memory rows go down
+        const bool x_major = (d & 1) != 0;
+        deltas_[d] = {x_major ? x_delta : y_delta, x_major ? y_delta : x_delta};
+    }
+}
+
+// opaque_walk_memory without its set-up: a row fill for dy = 0, else the 44-bit walk.
+[[gnu::always_inline]] inline void PreparedCanvas::walk(const PreparedVertex& a,
+                                                        const PreparedVertex& b,
+                                                        LineAlgorithm algorithm,
+                                                        std::uint32_t value) {
+    const std::uint32_t walk = a.walk;
+    const std::uint64_t steps = walk & prepared_length_mask;
+    if (a.form != PreparedForm::Fine) {
+        if (a.form == PreparedForm::Horizontal) {
+            fill_pixels(reinterpret_cast<std::uint32_t*>(address(std::min(a.x, b.x), a.y)),
+                        static_cast<int>(steps) + 1, value);
+        } else {
+            stroke_long_prepared(canvas_, a, b, algorithm, value);
+        }
+        return;
+    }
+    const std::uint64_t rise = (walk >> prepared_rise_shift) & prepared_length_mask;
+    const Deltas& deltas = deltas_[(walk >> 28) & 7];
+    const auto toward =
+        static_cast<std::uint64_t>(std::int64_t{static_cast<std::int32_t>(walk) >> 31});
+    const ShortStepReciprocal reciprocal = fine_reciprocal(steps);
+    const std::uint64_t state =
+        (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
+    fine_walk_pixels(address(a.x, a.y), deltas.major, deltas.minor, state, rise * reciprocal.unit,
+                     steps + 1, reinterpret_cast<std::uint32_t*>(address(b.x, b.y)), value);
+}
+
+// The visible steps of the line from a to b, cut by the clip box. In coordinates negated along
+// the line's negative deltas (the walk goes up both axes) the box's sides come from two tables
+// of the canvas; the first and last steps with minor offsets inside the box are those of the
+// exact walk, offset(k) = floor((2·k·rise + bias) / (2·steps)), which the 44-bit walk gives for
+// every k (first_step_reaching, last_step_within: 32-bit divisions, as 2·steps·(rise + 1) <
+// 2^29), where clipped_fine_walk divides the 44-bit state in 64 bits.
+void PreparedCanvas::cut(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+                         std::uint32_t value) {
+    if (a.form == PreparedForm::Long) {
+        stroke_long_prepared(canvas_, a, b, algorithm, value);
+        return;
+    }
+    const std::uint32_t walk = a.walk;
+    const auto steps = static_cast<std::int32_t>(walk & prepared_length_mask);
+    const auto rise =
+        static_cast<std::int32_t>((walk >> prepared_rise_shift) & prepared_length_mask);
+    const std::uint32_t x_negative = (walk >> 29) & 1u;
+    const std::uint32_t y_negative = (walk >> 30) & 1u;
+    const bool x_major = ((walk >> 28) & 1u) != 0;
+    const std::int64_t x = x_negative != 0 ? -std::int64_t{a.x} : a.x;
+    const std::int64_t y = y_negative != 0 ? -std::int64_t{a.y} : a.y;
+    const std::int64_t x_first = near_x_[x_negative] - x;
+    const std::int64_t x_last = far_x_[x_negative] - x;
+    const std::int64_t y_first = near_y_[y_negative] - y;
+    const std::int64_t y_last = far_y_[y_negative] - y;
+    const std::int64_t offset_lo = x_major ? y_first : x_first;
+    const std::int64_t offset_hi = x_major ? y_last : x_last;
+    if (offset_lo > rise || offset_hi < 0) {
+        return; // the line's box misses the clip box across its minor axis
+    }
+    const std::int64_t first_major = x_major ? x_first : y_first;
+    const std::int64_t last_major = x_major ? x_last : y_last;
+    const std::int32_t toward = static_cast<std::int32_t>(walk) >> 31; // all ones: bias steps - 1
+    const std::int32_t bias = steps + toward;
+    // A horizontal or vertical line (rise 0) has offset 0 all along, inside the box here.
+    const std::int32_t divisor = rise == 0 ? 1 : 2 * rise;
+    const auto lo = static_cast<std::int32_t>(std::max<std::int64_t>(offset_lo, 0));
+    const auto hi = static_cast<std::int32_t>(std::min<std::int64_t>(offset_hi, rise));
+    // lo = 0 gives at most 0 (truncation of a numerator below the divisor).
+    const std::int32_t first_minor = (2 * steps * lo - bias + divisor - 1) / divisor;
+    const std::int32_t within = (2 * steps * (hi + 1) - 1 - bias) / divisor;
+    const std::int32_t last_minor = rise == 0 ? steps : within;
+    const std::int64_t first = std::max<std::int64_t>({first_major, first_minor, 0});
+    const std::int64_t last = std::min<std::int64_t>({last_major, last_minor, steps});
+    if (first > last) {
+        return;
+    }
+    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
+    const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
+    const std::uint64_t start =
+        (std::uint64_t{1} << (fine_fraction_bits - 1)) -
+        (reciprocal.half_over_steps & static_cast<std::uint64_t>(std::int64_t{toward}));
+    const Deltas& deltas = deltas_[(walk >> 28) & 7];
+    const auto bytes = [](std::int64_t pixels, std::ptrdiff_t delta) {
+        return static_cast<std::uintptr_t>(pixels) * static_cast<std::uintptr_t>(delta) *
+               sizeof(std::uint32_t);
+    };
+    const std::uintptr_t origin = address(a.x, a.y);
+    const auto last_offset = static_cast<std::int64_t>(
+        (start + static_cast<std::uint64_t>(last) * step) >> fine_fraction_bits);
+    auto* const end = reinterpret_cast<std::uint32_t*>(origin + bytes(last, deltas.major) +
+                                                       bytes(last_offset, deltas.minor));
+    assert(canvas_.clip().contains(
+        static_cast<int>(a.x + (x_negative != 0 ? -1 : 1) * (x_major ? last : last_offset)),
+        static_cast<int>(a.y + (y_negative != 0 ? -1 : 1) * (x_major ? last_offset : last))));
+    fine_walk_pixels(origin + bytes(first, deltas.major), deltas.major, deltas.minor,
+                     start + static_cast<std::uint64_t>(first) * step, step,
+                     static_cast<std::uint64_t>(last - first + 1), end, value);
+}
+
+void PreparedCanvas::stroke(std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                            LineAlgorithm algorithm, Containment containment) {
+    const DeviceBox& clip = canvas_.clip();
     if (clip.empty() || vertices.empty()) {
         return;
     }
     if (vertices.size() == 1) {
-        canvas.plot(vertices[0].x, vertices[0].y, Color{argb});
+        canvas_.plot(vertices[0].x, vertices[0].y, Color{argb});
         return;
     }
-    const std::ptrdiff_t stride = row_stride(canvas);
-    std::uint32_t* const bottom = canvas.row(0);
-    const auto base = reinterpret_cast<std::uintptr_t>(bottom);
     const PreparedVertex* v = vertices.data();
     const std::size_t lines = vertices.size() - 1;
     if (containment == Containment::Inside) {
         for (std::size_t i = 0; i < lines; ++i) {
             assert(clip.contains(v[i].x, v[i].y) && clip.contains(v[i + 1].x, v[i + 1].y));
-            walk_prepared(canvas, base, stride, v[i], v[i + 1], algorithm, argb);
+            walk(v[i], v[i + 1], algorithm, argb);
         }
         return;
     }
@@ -1295,12 +1346,17 @@ void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, s
     for (std::size_t i = 0; i < lines; ++i) {
         const unsigned code_b = code_of(v[i + 1]);
         if ((code_a | code_b) == 0) {
-            walk_prepared(canvas, base, stride, v[i], v[i + 1], algorithm, argb);
+            walk(v[i], v[i + 1], algorithm, argb);
         } else if ((code_a & code_b) == 0) {
-            cut_prepared(canvas, bottom, stride, v[i], v[i + 1], algorithm, argb);
+            cut(v[i], v[i + 1], algorithm, argb);
         }
         code_a = code_b;
     }
+}
+
+void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                     LineAlgorithm algorithm, Containment containment) {
+    PreparedCanvas(canvas).stroke(vertices, argb, algorithm, containment);
 }
 
 void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,

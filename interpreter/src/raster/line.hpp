@@ -466,36 +466,29 @@ inline constexpr std::int32_t prepared_coordinate_limit = std::int32_t{1} << 30;
 inline constexpr int prepared_rise_shift = 14;
 inline constexpr std::uint32_t prepared_length_mask = (std::uint32_t{1} << 14) - 1;
 
-// Sets up a's walk and form for the line from a's pixel to b's. By masks, as
-// opaque_walk_memory: a recording prepares lines of unpredictable orientations.
+// Sets up a's walk and form for the line from a's pixel to b's (both within
+// prepared_coordinate_limit: the differences fit in 32 bits). In 32-bit arithmetic and
+// selects: a recording prepares lines of unpredictable orientations.
 constexpr void prepare_line(PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm) {
-    const std::int64_t dx = std::int64_t{b.x} - a.x;
-    const std::int64_t dy = std::int64_t{b.y} - a.y;
-    const std::int64_t x_negative = dx >> 63;
-    const std::int64_t y_negative = dy >> 63;
-    const std::int64_t adx = (dx ^ x_negative) - x_negative;
-    const std::int64_t ady = (dy ^ y_negative) - y_negative;
-    const std::int64_t x_major = (ady - adx - 1) >> 63; // all ones when |dx| >= |dy|
-    const std::int64_t length_swap = (adx ^ ady) & x_major;
-    const std::int64_t steps = ady ^ length_swap;
-    const std::int64_t rise = adx ^ length_swap;
+    const std::uint32_t dx = static_cast<std::uint32_t>(b.x) - static_cast<std::uint32_t>(a.x);
+    const std::uint32_t dy = static_cast<std::uint32_t>(b.y) - static_cast<std::uint32_t>(a.y);
+    const std::uint32_t x_negative = dx >> 31;
+    const std::uint32_t y_negative = dy >> 31;
+    const std::uint32_t adx = (dx ^ (0u - x_negative)) + x_negative;
+    const std::uint32_t ady = (dy ^ (0u - y_negative)) + y_negative;
+    const std::uint32_t x_major = ady <= adx;
+    const std::uint32_t steps = x_major != 0 ? adx : ady;
+    const std::uint32_t rise = x_major != 0 ? ady : adx;
     // As opaque_walk_memory: the tie goes towards a when the major (Bresenham) or minor (DDA)
     // delta is negative.
-    const std::int64_t sign_swap = (x_negative ^ y_negative) & x_major;
-    const std::int64_t toward =
-        (algorithm == LineAlgorithm::Bresenham ? y_negative : x_negative) ^ sign_swap;
-    const std::uint32_t flags = (static_cast<std::uint32_t>(x_major) & 1u) << 28 |
-                                (static_cast<std::uint32_t>(x_negative) & 1u) << 29 |
-                                (static_cast<std::uint32_t>(y_negative) & 1u) << 30 |
-                                (static_cast<std::uint32_t>(toward) & 1u) << 31;
-    if (static_cast<std::uint64_t>(steps) >= fine_walk_limit) {
-        a.walk = flags;
-        a.form = PreparedForm::Long;
-        return;
-    }
-    a.walk = static_cast<std::uint32_t>(steps) |
-             static_cast<std::uint32_t>(rise) << prepared_rise_shift | flags;
-    a.form = dy == 0 ? PreparedForm::Horizontal : PreparedForm::Fine;
+    const std::uint32_t major_negative = x_major != 0 ? x_negative : y_negative;
+    const std::uint32_t minor_negative = x_negative ^ y_negative ^ major_negative;
+    const std::uint32_t toward =
+        algorithm == LineAlgorithm::Bresenham ? major_negative : minor_negative;
+    const std::uint32_t flags = x_major << 28 | x_negative << 29 | y_negative << 30 | toward << 31;
+    const bool fine = steps < fine_walk_limit;
+    a.walk = fine ? (steps | rise << prepared_rise_shift | flags) : flags;
+    a.form = !fine ? PreparedForm::Long : dy == 0 ? PreparedForm::Horizontal : PreparedForm::Fine;
 }
 
 // Where a prepared polyline lies against the clip box: Inside when every vertex is in it (the
@@ -509,6 +502,47 @@ enum class Containment : std::uint8_t { Inside, Across };
 // last visible steps from the prepared set-up.
 void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
                      LineAlgorithm algorithm, Containment containment);
+
+// stroke_prepared for many polylines on one canvas (the runs of a segment's line art): the
+// canvas's memory and the memory steps of the eight walk directions found once.
+class PreparedCanvas {
+public:
+    explicit PreparedCanvas(Canvas& canvas);
+
+    const DeviceBox& clip() const { return canvas_.clip(); }
+
+    // stroke_prepared(canvas, vertices, argb, algorithm, containment).
+    void stroke(std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                LineAlgorithm algorithm, Containment containment);
+
+private:
+    struct Deltas {
+        std::ptrdiff_t major = 0; // pixels in memory
+        std::ptrdiff_t minor = 0;
+    };
+
+    // The address of pixel (x, y) as an integer (wrapping, as the walks' positions).
+    std::uintptr_t address(std::int32_t x, std::int32_t y) const {
+        return reinterpret_cast<std::uintptr_t>(bottom_) +
+               (static_cast<std::uintptr_t>(x) -
+                static_cast<std::uintptr_t>(y) * static_cast<std::uintptr_t>(stride_)) *
+                   sizeof(std::uint32_t);
+    }
+    void walk(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+              std::uint32_t value);
+    void cut(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+             std::uint32_t value);
+
+    Canvas& canvas_;
+    std::uint32_t* bottom_; // device row 0
+    std::ptrdiff_t stride_;
+    std::array<Deltas, 8> deltas_{};
+    // Indexed by the delta's sign bit (1: negative).
+    std::array<std::int64_t, 2> near_x_{};
+    std::array<std::int64_t, 2> far_x_{};
+    std::array<std::int64_t, 2> near_y_{};
+    std::array<std::int64_t, 2> far_y_{};
+};
 
 // Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
 // whose end points both name pixels in the clip box is walked straight on the memory, with no
