@@ -1223,3 +1223,52 @@ TEST_CASE("Prepared polylines draw stroke_shape's pixels in any clip box, cut at
     CHECK(inside > 1000);
     CHECK(long_lines > 1000);
 }
+
+TEST_CASE("prepare_lines sets up every line as prepare_line does") {
+    const std::uint64_t seed = 1214;
+    SplitMix64 random{seed};
+    constexpr std::int32_t far = df::raster::prepared_coordinate_limit - 1;
+    for (int i = 0; i < 3000; ++i) {
+        const auto count = static_cast<std::size_t>(random.range(0, 40));
+        std::vector<std::int32_t> x(count);
+        std::vector<std::int32_t> y(count);
+        for (std::size_t k = 0; k < count; ++k) {
+            // Near the last point (short lines, ties, diagonals, horizontal and vertical ones),
+            // anywhere in a frame, 2^14 steps away or more, or at the ends of the range.
+            const std::int32_t px = k > 0 ? x[k - 1] : 0;
+            const std::int32_t py = k > 0 ? y[k - 1] : 0;
+            switch (random.range(0, 5)) {
+            case 0:
+                x[k] = px + random.range(-3, 3);
+                y[k] = py + random.range(-3, 3);
+                break;
+            case 1:
+                x[k] = random.range(-20000, 20000);
+                y[k] = random.range(-20000, 20000);
+                break;
+            case 2:
+                x[k] = random.range(0, 1) ? far : -far - 1;
+                y[k] = random.range(0, 1) ? far : -far - 1;
+                break;
+            default:
+                x[k] = px + random.range(-60, 60);
+                y[k] = random.range(0, 3) == 0 ? py : py + random.range(-60, 60);
+                break;
+            }
+            // Pixels of points inside ±2^30, as a recording keeps them.
+            x[k] = std::clamp(x[k], -far - 1, far);
+            y[k] = std::clamp(y[k], -far - 1, far);
+        }
+        const auto algorithm = random.range(0, 1) ? LineAlgorithm::Bresenham : LineAlgorithm::Dda;
+        std::vector<std::uint32_t> walk(count);
+        std::vector<df::raster::PreparedForm> form(count);
+        df::raster::prepare_lines(x.data(), y.data(), count, algorithm, walk.data(), form.data());
+        for (std::size_t k = 0; k + 1 < count; ++k) {
+            df::raster::PreparedVertex a{x[k], y[k]};
+            df::raster::prepare_line(a, df::raster::PreparedVertex{x[k + 1], y[k + 1]}, algorithm);
+            CAPTURE(seed, i, k, x[k], y[k], x[k + 1], y[k + 1]);
+            REQUIRE(walk[k] == a.walk);
+            REQUIRE(form[k] == a.form);
+        }
+    }
+}

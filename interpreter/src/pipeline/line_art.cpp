@@ -5,6 +5,8 @@
 #include "pipeline/device_space.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cmath>
 #include <span>
 #include <string_view>
@@ -76,19 +78,59 @@ public:
             start_run(first);
         }
         const LineAlgorithm algorithm = algorithm_;
-        for (std::size_t i = 1; i < count; ++i) {
-            raster::PreparedVertex v;
-            if (!vertex(point_at(i), v)) {
-                return;
+        // In pieces of up to `piece` lines: their pixels, their set-ups four at a time
+        // (raster::prepare_lines), then the vertices, written in place (with room for the
+        // copies that start runs) with the run's count in a local: push_back would reload the
+        // vector's ends after every store.
+        constexpr std::size_t piece = 64;
+        std::array<std::int32_t, piece + 1> xs;
+        std::array<std::int32_t, piece + 1> ys;
+        std::array<std::uint32_t, piece> walks;
+        std::array<raster::PreparedForm, piece> forms;
+        const std::size_t size = points.size();
+        points.resize(size + count + count / line_art_run + 1);
+        raster::PreparedVertex* const data = points.data();
+        raster::PreparedVertex* last = data + size - 1; // the run's last vertex
+        LineArt::Run* run = &art_.runs.back();
+        std::uint32_t run_count = run->count;
+        for (std::size_t start = 1; start < count; start += piece) {
+            const std::size_t n = std::min(piece, count - start);
+            xs[0] = last->x;
+            ys[0] = last->y;
+            for (std::size_t j = 0; j < n; ++j) {
+                const Point p = point_at(start + j);
+                if (!inside_prepared_range(p)) {
+                    fail();
+                    return; // the recording is dropped
+                }
+                xs[j + 1] = floor_to_int32(p.x);
+                ys[j + 1] = floor_to_int32(p.y);
             }
-            // Runs share their end points: a full run's last point starts the next.
-            if (art_.runs.back().count == line_art_run + 1) {
-                start_run(points.back());
+            raster::prepare_lines(xs.data(), ys.data(), n + 1, algorithm, walks.data(),
+                                  forms.data());
+            for (std::size_t j = 0; j < n; ++j) {
+                // Runs share their end points: a full run's last point starts the next.
+                if (run_count == line_art_run + 1) {
+                    run->count = run_count;
+                    const raster::PreparedVertex copy{last->x, last->y};
+                    *++last = copy;
+                    LineArt::Run next;
+                    next.first = static_cast<std::uint32_t>(last - data);
+                    next.argb = argb_;
+                    next.algorithm = algorithm;
+                    art_.runs.push_back(next);
+                    run = &art_.runs.back();
+                    run_count = 1;
+                }
+                last->walk = walks[j];
+                last->form = forms[j];
+                assert(last + 1 < data + points.size());
+                *++last = raster::PreparedVertex{xs[j + 1], ys[j + 1]};
+                ++run_count;
             }
-            raster::prepare_line(points.back(), v, algorithm);
-            points.push_back(v);
-            ++art_.runs.back().count;
         }
+        run->count = run_count;
+        points.resize(static_cast<std::size_t>(last + 1 - data));
         open_run_ = true;
         if (closure == raster::PolylineClosure::Closed && count >= 2) {
             start_run(points.back());

@@ -1207,6 +1207,60 @@ void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure
     stroke_polyline(canvas, points, closure, stroke, phase);
 }
 
+void prepare_lines(const std::int32_t* x, const std::int32_t* y, std::size_t count,
+                   LineAlgorithm algorithm, std::uint32_t* walk, PreparedForm* form) {
+    const std::size_t lines = count > 0 ? count - 1 : 0;
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    // prepare_line's arithmetic in four lanes; its selects as masks (adx and ady are below 2^31,
+    // so the signed compares order them).
+    const auto load = [](const std::int32_t* p) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    };
+    const __m128i ones = _mm_set1_epi32(-1);
+    const __m128i one = _mm_set1_epi32(1);
+    const __m128i two = _mm_set1_epi32(2);
+    const __m128i limit = _mm_set1_epi32(static_cast<std::int32_t>(fine_walk_limit));
+    const __m128i minor_toward = algorithm == LineAlgorithm::Bresenham ? _mm_setzero_si128() : ones;
+    for (; i + 4 <= lines; i += 4) {
+        const __m128i dx = _mm_sub_epi32(load(x + i + 1), load(x + i));
+        const __m128i dy = _mm_sub_epi32(load(y + i + 1), load(y + i));
+        const __m128i x_negative = _mm_srli_epi32(dx, 31);
+        const __m128i y_negative = _mm_srli_epi32(dy, 31);
+        const __m128i x_mask = _mm_srai_epi32(dx, 31);
+        const __m128i y_mask = _mm_srai_epi32(dy, 31);
+        const __m128i adx = _mm_sub_epi32(_mm_xor_si128(dx, x_mask), x_mask);
+        const __m128i ady = _mm_sub_epi32(_mm_xor_si128(dy, y_mask), y_mask);
+        const __m128i x_major_mask = _mm_xor_si128(_mm_cmpgt_epi32(ady, adx), ones);
+        const __m128i swap = _mm_and_si128(_mm_xor_si128(adx, ady), x_major_mask);
+        const __m128i steps = _mm_xor_si128(ady, swap);
+        const __m128i rise = _mm_xor_si128(adx, swap);
+        const __m128i x_major = _mm_srli_epi32(x_major_mask, 31);
+        const __m128i signs = _mm_xor_si128(x_negative, y_negative);
+        const __m128i major_negative = _mm_xor_si128(y_negative, _mm_and_si128(signs, x_major));
+        const __m128i toward = _mm_xor_si128(major_negative, _mm_and_si128(signs, minor_toward));
+        const __m128i flags =
+            _mm_or_si128(_mm_or_si128(_mm_slli_epi32(x_major, 28), _mm_slli_epi32(x_negative, 29)),
+                         _mm_or_si128(_mm_slli_epi32(y_negative, 30), _mm_slli_epi32(toward, 31)));
+        const __m128i fine = _mm_cmpgt_epi32(limit, steps);
+        const __m128i lengths = _mm_or_si128(steps, _mm_slli_epi32(rise, prepared_rise_shift));
+        const __m128i walks = _mm_or_si128(flags, _mm_and_si128(lengths, fine));
+        // Fine 0, Horizontal 1, Long 2.
+        const __m128i horizontal =
+            _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(dy, _mm_setzero_si128()), fine), one);
+        const __m128i forms = _mm_or_si128(horizontal, _mm_andnot_si128(fine, two));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(walk + i), walks);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(form + i), forms);
+    }
+#endif
+    for (; i < lines; ++i) {
+        PreparedVertex a{x[i], y[i]};
+        prepare_line(a, PreparedVertex{x[i + 1], y[i + 1]}, algorithm);
+        walk[i] = a.walk;
+        form[i] = a.form;
+    }
+}
+
 PreparedCanvas::PreparedCanvas(Canvas& canvas)
     : canvas_(canvas), bottom_(canvas.height() >= 1 ? canvas.row(0) : nullptr),
       stride_(row_stride(canvas)) {

@@ -491,6 +491,12 @@ constexpr void prepare_line(PreparedVertex& a, const PreparedVertex& b, LineAlgo
     a.form = !fine ? PreparedForm::Long : dy == 0 ? PreparedForm::Horizontal : PreparedForm::Fine;
 }
 
+// prepare_line for the lines between consecutive pixels, (x[i], y[i]) to (x[i + 1], y[i + 1])
+// for i < count - 1: their walks in walk[i] and forms in form[i], the same values. Four lines
+// at a time with SSE2 (a recording's set-up: ~45 instructions a line one by one).
+void prepare_lines(const std::int32_t* x, const std::int32_t* y, std::size_t count,
+                   LineAlgorithm algorithm, std::uint32_t* walk, PreparedForm* form);
+
 // Where a prepared polyline lies against the clip box: Inside when every vertex is in it (the
 // caller knows it from a box; no vertex is then classified), else Across.
 enum class Containment : std::uint8_t { Inside, Across };
