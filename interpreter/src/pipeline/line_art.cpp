@@ -62,12 +62,6 @@ public:
         }
         argb_ = stroke.color.argb;
         algorithm_ = stroke.algorithm;
-        // Room for the points and the copies that start runs, so that no push below grows the
-        // vector (geometrically, as push_back would).
-        const std::size_t needed = points.size() + count + count / line_art_run + 2;
-        if (points.capacity() < needed) {
-            points.reserve(std::max(needed, 2 * points.capacity()));
-        }
         raster::PreparedVertex first;
         if (!vertex(point_at(0), first)) {
             return;
