@@ -1324,32 +1324,49 @@ void PreparedCanvas::cut(const PreparedVertex& a, const PreparedVertex& b, LineA
         static_cast<std::int32_t>((walk >> prepared_rise_shift) & prepared_length_mask);
     const std::uint32_t x_negative = (walk >> 29) & 1u;
     const std::uint32_t y_negative = (walk >> 30) & 1u;
-    const bool x_major = ((walk >> 28) & 1u) != 0;
-    const std::int64_t x = x_negative != 0 ? -std::int64_t{a.x} : a.x;
-    const std::int64_t y = y_negative != 0 ? -std::int64_t{a.y} : a.y;
+    // Selects by masks, as clipped_fine_walk: g++ makes branches of these selects (and of
+    // std::max of three), and the orientation of a cut line is unpredictable.
+    const std::int64_t x_major_mask = -static_cast<std::int64_t>((walk >> 28) & 1u);
+    const auto pick = [x_major_mask](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major_mask);
+    };
+    const auto larger = [](std::int64_t p, std::int64_t q) {
+        return std::max(p, q);
+    };
+    const auto smaller = [](std::int64_t p, std::int64_t q) {
+        return std::min(p, q);
+    };
+    const auto negated_if = [](std::int64_t v, std::uint32_t negative) {
+        const std::int64_t mask = -static_cast<std::int64_t>(negative);
+        return (v ^ mask) - mask;
+    };
+    const std::int64_t x = negated_if(a.x, x_negative);
+    const std::int64_t y = negated_if(a.y, y_negative);
     const std::int64_t x_first = near_x_[x_negative] - x;
     const std::int64_t x_last = far_x_[x_negative] - x;
     const std::int64_t y_first = near_y_[y_negative] - y;
     const std::int64_t y_last = far_y_[y_negative] - y;
-    const std::int64_t offset_lo = x_major ? y_first : x_first;
-    const std::int64_t offset_hi = x_major ? y_last : x_last;
+    const std::int64_t offset_lo = pick(x_first, y_first);
+    const std::int64_t offset_hi = pick(x_last, y_last);
     if (offset_lo > rise || offset_hi < 0) {
         return; // the line's box misses the clip box across its minor axis
     }
-    const std::int64_t first_major = x_major ? x_first : y_first;
-    const std::int64_t last_major = x_major ? x_last : y_last;
+    const std::int64_t first_major = pick(y_first, x_first);
+    const std::int64_t last_major = pick(y_last, x_last);
     const std::int32_t toward = static_cast<std::int32_t>(walk) >> 31; // all ones: bias steps - 1
     const std::int32_t bias = steps + toward;
     // A horizontal or vertical line (rise 0) has offset 0 all along, inside the box here.
-    const std::int32_t divisor = rise == 0 ? 1 : 2 * rise;
-    const auto lo = static_cast<std::int32_t>(std::max<std::int64_t>(offset_lo, 0));
-    const auto hi = static_cast<std::int32_t>(std::min<std::int64_t>(offset_hi, rise));
+    const std::int32_t divisor = 2 * rise + (rise == 0);
+    const auto lo = static_cast<std::int32_t>(larger(offset_lo, 0));
+    const auto hi = static_cast<std::int32_t>(smaller(offset_hi, rise));
     // lo = 0 gives at most 0 (truncation of a numerator below the divisor).
     const std::int32_t first_minor = (2 * steps * lo - bias + divisor - 1) / divisor;
     const std::int32_t within = (2 * steps * (hi + 1) - 1 - bias) / divisor;
-    const std::int32_t last_minor = rise == 0 ? steps : within;
-    const std::int64_t first = std::max<std::int64_t>({first_major, first_minor, 0});
-    const std::int64_t last = std::min<std::int64_t>({last_major, last_minor, steps});
+    // rise 0: no bound (steps); else within.
+    const std::int32_t last_minor =
+        within ^ ((within ^ steps) & -static_cast<std::int32_t>(rise == 0));
+    const std::int64_t first = larger(larger(first_major, first_minor), 0);
+    const std::int64_t last = smaller(smaller(last_major, last_minor), steps);
     if (first > last) {
         return;
     }
@@ -1369,8 +1386,8 @@ void PreparedCanvas::cut(const PreparedVertex& a, const PreparedVertex& b, LineA
     auto* const end = reinterpret_cast<std::uint32_t*>(origin + bytes(last, deltas.major) +
                                                        bytes(last_offset, deltas.minor));
     assert(canvas_.clip().contains(
-        static_cast<int>(a.x + (x_negative != 0 ? -1 : 1) * (x_major ? last : last_offset)),
-        static_cast<int>(a.y + (y_negative != 0 ? -1 : 1) * (x_major ? last_offset : last))));
+        static_cast<int>(a.x + (x_negative != 0 ? -1 : 1) * pick(last_offset, last)),
+        static_cast<int>(a.y + (y_negative != 0 ? -1 : 1) * pick(last, last_offset))));
     fine_walk_pixels(origin + bytes(first, deltas.major), deltas.major, deltas.minor,
                      start + static_cast<std::uint64_t>(first) * step, step,
                      static_cast<std::uint64_t>(last - first + 1), end, value);
