@@ -12,6 +12,10 @@
 #include <string_view>
 #include <variant>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace df::pipeline {
 
 namespace {
@@ -27,6 +31,48 @@ bool inside_prepared_range(Point p) {
 std::int32_t floor_to_int32(double v) {
     const auto truncated = static_cast<std::int32_t>(v);
     return static_cast<double>(truncated) > v ? truncated - 1 : truncated;
+}
+
+// The pixels of the device points to_device.apply(world point j) of values (x0 y0 x1 y1 …) in
+// x[j] and y[j]; false when one lies beyond ±2^30. Both coordinates at once (SSE2): the same
+// products and sums in the same order as Transform2D::apply, so the same doubles as the walk's.
+bool mapped_pixels(std::span<const double> values, const Transform2D& to_device, std::int32_t* x,
+                   std::int32_t* y) {
+    const std::size_t count = values.size() / 2;
+#if defined(__SSE2__)
+    const __m128d along_x = _mm_set_pd(to_device.d(), to_device.a());
+    const __m128d along_y = _mm_set_pd(to_device.e(), to_device.b());
+    const __m128d offset = _mm_set_pd(to_device.f(), to_device.c());
+    const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFF));
+    const __m128d limit = _mm_set1_pd(raster::prepared_coordinate_limit);
+    for (std::size_t j = 0; j < count; ++j) {
+        const __m128d world = _mm_loadu_pd(values.data() + 2 * j);
+        const __m128d p = _mm_add_pd(_mm_add_pd(_mm_mul_pd(along_x, _mm_unpacklo_pd(world, world)),
+                                                _mm_mul_pd(along_y, _mm_unpackhi_pd(world, world))),
+                                     offset);
+        if (_mm_movemask_pd(_mm_cmplt_pd(_mm_and_pd(p, magnitude), limit)) != 3) {
+            return false;
+        }
+        // floor: the truncation, less one where it lies above the value.
+        const __m128i truncated = _mm_cvttpd_epi32(p);
+        const __m128i above =
+            _mm_castpd_si128(_mm_cmpgt_pd(_mm_cvtepi32_pd(truncated), p)); // 64-bit masks
+        const __m128i pixel =
+            _mm_add_epi32(truncated, _mm_shuffle_epi32(above, _MM_SHUFFLE(3, 1, 2, 0)));
+        x[j] = _mm_cvtsi128_si32(pixel);
+        y[j] = _mm_cvtsi128_si32(_mm_shuffle_epi32(pixel, _MM_SHUFFLE(1, 1, 1, 1)));
+    }
+#else
+    for (std::size_t j = 0; j < count; ++j) {
+        const Point p = to_device.apply({values[2 * j], values[2 * j + 1]});
+        if (!inside_prepared_range(p)) {
+            return false;
+        }
+        x[j] = floor_to_int32(p.x);
+        y[j] = floor_to_int32(p.y);
+    }
+#endif
+    return true;
 }
 
 // The Sink of a recording walk: strokes become runs, anything else ends the recording. Also
@@ -45,13 +91,26 @@ public:
     }
     void shape(std::span<const Point> points, raster::PolylineClosure closure,
                const raster::Stroke& stroke) {
-        add(points.size(), stroke, closure, [points](std::size_t i) { return points[i]; });
+        add(points.size(), stroke, closure, points.empty() ? Point{} : points[0],
+            [points](std::size_t start, std::size_t n, std::int32_t* x, std::int32_t* y) {
+                for (std::size_t j = 0; j < n; ++j) {
+                    const Point p = points[start + j];
+                    if (!inside_prepared_range(p)) {
+                        return false;
+                    }
+                    x[j] = floor_to_int32(p.x);
+                    y[j] = floor_to_int32(p.y);
+                }
+                return true;
+            });
     }
 
-    // A polyline of `count` points in `stroke`, point i being point_at(i).
-    template <class PointAt>
+    // A polyline of `count` points in `stroke` from `first`: pixels(start, n, x, y) puts the
+    // pixels of points start … start + n - 1 in x[0 … n - 1] and y[0 … n - 1], false when one
+    // lies beyond ±2^30 (or is NaN).
+    template <class Pixels>
     void add(std::size_t count, const raster::Stroke& stroke, raster::PolylineClosure closure,
-             PointAt&& point_at) {
+             Point first_point, Pixels&& pixels) {
         if (!ok_ || count == 0) {
             return;
         }
@@ -63,7 +122,7 @@ public:
         argb_ = stroke.color.argb;
         algorithm_ = stroke.algorithm;
         raster::PreparedVertex first;
-        if (!vertex(point_at(0), first)) {
+        if (!vertex(first_point, first)) {
             return;
         }
         // A line that goes on from the end of the last run, in its colour, extends it (a
@@ -91,14 +150,9 @@ public:
             const std::size_t n = std::min(piece, count - start);
             xs[0] = last->x;
             ys[0] = last->y;
-            for (std::size_t j = 0; j < n; ++j) {
-                const Point p = point_at(start + j);
-                if (!inside_prepared_range(p)) {
-                    fail();
-                    return; // the recording is dropped
-                }
-                xs[j + 1] = floor_to_int32(p.x);
-                ys[j + 1] = floor_to_int32(p.y);
+            if (!pixels(start, n, xs.data() + 1, ys.data() + 1)) {
+                fail();
+                return; // the recording is dropped
             }
             raster::prepare_lines(xs.data(), ys.data(), n + 1, algorithm, walks.data(),
                                   forms.data());
@@ -207,9 +261,15 @@ bool record_polylines(const SegmentView& segment, const Transform2D& to_device,
             stroke.color = color->color;
         } else if (const auto* polyline = std::get_if<op::Polyline>(&instruction)) {
             const std::span<const double> values = segment[polyline->points];
+            if (values.size() < 2) {
+                continue;
+            }
             recorder.add(values.size() / 2, stroke, raster::PolylineClosure::Open,
-                         [values, &to_device](std::size_t i) {
-                             return to_device.apply({values[2 * i], values[2 * i + 1]});
+                         to_device.apply({values[0], values[1]}),
+                         [values, &to_device](std::size_t start, std::size_t n, std::int32_t* x,
+                                              std::int32_t* y) {
+                             return mapped_pixels(values.subspan(2 * start, 2 * n), to_device, x,
+                                                  y);
                          });
         }
     }
