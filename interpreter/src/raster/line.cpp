@@ -1083,6 +1083,62 @@ void stroke_thin_opaque_shape(Canvas& canvas, std::span<const Point> points,
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Prepared polylines (line art).
+
+// Cohen-Sutherland codes of vertex pixels against the clip box: 0 inside, else the sides it
+// lies beyond (bits: left, below, right, above in some order). Branch-free, as RegionCoder.
+class VertexCoder {
+public:
+#if defined(__SSE2__)
+    explicit VertexCoder(const DeviceBox& clip)
+        : low_(_mm_set_epi32(0, 0, clip.y0, clip.x0)),
+          high_(_mm_set_epi32(0, 0, clip.y1, clip.x1)) {}
+
+    unsigned operator()(const PreparedVertex& v) const {
+        const __m128i p = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&v));
+        const __m128i before = _mm_cmpgt_epi32(low_, p);
+        const __m128i after = _mm_cmpgt_epi32(p, high_);
+        return static_cast<unsigned>(
+            _mm_movemask_ps(_mm_castsi128_ps(_mm_unpacklo_epi64(before, after))));
+    }
+
+private:
+    __m128i low_;
+    __m128i high_;
+#else
+    explicit VertexCoder(const DeviceBox& clip) : clip_(clip) {}
+
+    unsigned operator()(const PreparedVertex& v) const {
+        return static_cast<unsigned>(v.x < clip_.x0) | static_cast<unsigned>(v.y < clip_.y0) << 1 |
+               static_cast<unsigned>(v.x > clip_.x1) << 2 |
+               static_cast<unsigned>(v.y > clip_.y1) << 3;
+    }
+
+private:
+    DeviceBox clip_;
+#endif
+};
+
+// A line of 2^14 steps or more: the general clipped walk, as stroke_thin_opaque_shape draws it
+// (clipped_fine_walk refuses it).
+void stroke_long_prepared(Canvas& canvas, const PreparedVertex& a, const PreparedVertex& b,
+                          LineAlgorithm algorithm, std::uint32_t value) {
+    const LineWalk w = line_walk(a.x, a.y, b.x, b.y, algorithm);
+    const DeviceBox& clip = canvas.clip();
+    const StepRange range = steps_inside(w, WideBox{clip.x0, clip.y0, clip.x1, clip.y1});
+    // draw_opaque_steps written out: a third caller would take it out of
+    // stroke_thin_opaque_shape, whose code W6 then runs slower (+5 k instructions a frame).
+    if (range.empty()) {
+        return;
+    }
+    if (w.steps < opaque_walk_limit) {
+        opaque_walk_steps(canvas, w, range, value);
+    } else {
+        draw_thin(canvas, w, range, Color{value}, 0xFFFF);
+    }
+}
+
 } // namespace
 
 void OpaqueLines::line_outside(Point a, Point b, std::uint32_t argb, LineAlgorithm algorithm,
@@ -1149,6 +1205,229 @@ void stroke_shape(Canvas& canvas, std::span<const Point> points, PolylineClosure
     }
     int phase = 0;
     stroke_polyline(canvas, points, closure, stroke, phase);
+}
+
+void prepare_lines(const std::int32_t* x, const std::int32_t* y, std::size_t count,
+                   LineAlgorithm algorithm, std::uint32_t* walk, PreparedForm* form) {
+    const std::size_t lines = count > 0 ? count - 1 : 0;
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    // prepare_line's arithmetic in four lanes; its selects as masks (adx and ady are below 2^31,
+    // so the signed compares order them).
+    const auto load = [](const std::int32_t* p) {
+        return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    };
+    const __m128i ones = _mm_set1_epi32(-1);
+    const __m128i one = _mm_set1_epi32(1);
+    const __m128i two = _mm_set1_epi32(2);
+    const __m128i limit = _mm_set1_epi32(static_cast<std::int32_t>(fine_walk_limit));
+    const __m128i minor_toward = algorithm == LineAlgorithm::Bresenham ? _mm_setzero_si128() : ones;
+    for (; i + 4 <= lines; i += 4) {
+        const __m128i dx = _mm_sub_epi32(load(x + i + 1), load(x + i));
+        const __m128i dy = _mm_sub_epi32(load(y + i + 1), load(y + i));
+        const __m128i x_negative = _mm_srli_epi32(dx, 31);
+        const __m128i y_negative = _mm_srli_epi32(dy, 31);
+        const __m128i x_mask = _mm_srai_epi32(dx, 31);
+        const __m128i y_mask = _mm_srai_epi32(dy, 31);
+        const __m128i adx = _mm_sub_epi32(_mm_xor_si128(dx, x_mask), x_mask);
+        const __m128i ady = _mm_sub_epi32(_mm_xor_si128(dy, y_mask), y_mask);
+        const __m128i x_major_mask = _mm_xor_si128(_mm_cmpgt_epi32(ady, adx), ones);
+        const __m128i swap = _mm_and_si128(_mm_xor_si128(adx, ady), x_major_mask);
+        const __m128i steps = _mm_xor_si128(ady, swap);
+        const __m128i rise = _mm_xor_si128(adx, swap);
+        const __m128i x_major = _mm_srli_epi32(x_major_mask, 31);
+        const __m128i signs = _mm_xor_si128(x_negative, y_negative);
+        const __m128i major_negative = _mm_xor_si128(y_negative, _mm_and_si128(signs, x_major));
+        const __m128i toward = _mm_xor_si128(major_negative, _mm_and_si128(signs, minor_toward));
+        const __m128i flags =
+            _mm_or_si128(_mm_or_si128(_mm_slli_epi32(x_major, 28), _mm_slli_epi32(x_negative, 29)),
+                         _mm_or_si128(_mm_slli_epi32(y_negative, 30), _mm_slli_epi32(toward, 31)));
+        const __m128i fine = _mm_cmpgt_epi32(limit, steps);
+        const __m128i lengths = _mm_or_si128(steps, _mm_slli_epi32(rise, prepared_rise_shift));
+        const __m128i walks = _mm_or_si128(flags, _mm_and_si128(lengths, fine));
+        // Fine 0, Horizontal 1, Long 2.
+        const __m128i horizontal =
+            _mm_and_si128(_mm_and_si128(_mm_cmpeq_epi32(dy, _mm_setzero_si128()), fine), one);
+        const __m128i forms = _mm_or_si128(horizontal, _mm_andnot_si128(fine, two));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(walk + i), walks);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(form + i), forms);
+    }
+#endif
+    for (; i < lines; ++i) {
+        PreparedVertex a{x[i], y[i]};
+        prepare_line(a, PreparedVertex{x[i + 1], y[i + 1]}, algorithm);
+        walk[i] = a.walk;
+        form[i] = a.form;
+    }
+}
+
+PreparedCanvas::PreparedCanvas(Canvas& canvas)
+    : canvas_(canvas), bottom_(canvas.height() >= 1 ? canvas.row(0) : nullptr),
+      stride_(row_stride(canvas)) {
+    // The box's sides in coordinates negated along a negative delta: the near side first.
+    const DeviceBox& clip = canvas.clip();
+    near_x_ = {clip.x0, -std::int64_t{clip.x1}};
+    far_x_ = {clip.x1, -std::int64_t{clip.x0}};
+    near_y_ = {clip.y0, -std::int64_t{clip.y1}};
+    far_y_ = {clip.y1, -std::int64_t{clip.y0}};
+    // Direction d: bit 0 x major, bit 1 dx < 0, bit 2 dy < 0 (the walk's bits 28-30).
+    for (std::size_t d = 0; d < deltas_.size(); ++d) {
+        const std::ptrdiff_t x_delta = (d & 2) != 0 ? -1 : 1;
+        const std::ptrdiff_t y_delta = (d & 4) != 0 ? stride_ : -stride_; // memory rows go down
+        const bool x_major = (d & 1) != 0;
+        deltas_[d] = {x_major ? x_delta : y_delta, x_major ? y_delta : x_delta};
+    }
+}
+
+// opaque_walk_memory without its set-up: a row fill for dy = 0, else the 44-bit walk.
+[[gnu::always_inline]] inline void PreparedCanvas::walk(const PreparedVertex& a,
+                                                        const PreparedVertex& b,
+                                                        LineAlgorithm algorithm,
+                                                        std::uint32_t value) {
+    const std::uint32_t walk = a.walk;
+    const std::uint64_t steps = walk & prepared_length_mask;
+    if (a.form != PreparedForm::Fine) {
+        if (a.form == PreparedForm::Horizontal) {
+            fill_pixels(reinterpret_cast<std::uint32_t*>(address(std::min(a.x, b.x), a.y)),
+                        static_cast<int>(steps) + 1, value);
+        } else {
+            stroke_long_prepared(canvas_, a, b, algorithm, value);
+        }
+        return;
+    }
+    const std::uint64_t rise = (walk >> prepared_rise_shift) & prepared_length_mask;
+    const Deltas& deltas = deltas_[(walk >> 28) & 7];
+    const auto toward =
+        static_cast<std::uint64_t>(std::int64_t{static_cast<std::int32_t>(walk) >> 31});
+    const ShortStepReciprocal reciprocal = fine_reciprocal(steps);
+    const std::uint64_t state =
+        (std::uint64_t{1} << (fine_fraction_bits - 1)) - (reciprocal.half_over_steps & toward);
+    fine_walk_pixels(address(a.x, a.y), deltas.major, deltas.minor, state, rise * reciprocal.unit,
+                     steps + 1, reinterpret_cast<std::uint32_t*>(address(b.x, b.y)), value);
+}
+
+// The visible steps of the line from a to b, cut by the clip box. In coordinates negated along
+// the line's negative deltas (the walk goes up both axes) the box's sides come from two tables
+// of the canvas; the first and last steps with minor offsets inside the box are those of the
+// exact walk, offset(k) = floor((2·k·rise + bias) / (2·steps)), which the 44-bit walk gives for
+// every k (first_step_reaching, last_step_within: 32-bit divisions, as 2·steps·(rise + 1) <
+// 2^29), where clipped_fine_walk divides the 44-bit state in 64 bits.
+void PreparedCanvas::cut(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+                         std::uint32_t value) {
+    if (a.form == PreparedForm::Long) {
+        stroke_long_prepared(canvas_, a, b, algorithm, value);
+        return;
+    }
+    const std::uint32_t walk = a.walk;
+    const auto steps = static_cast<std::int32_t>(walk & prepared_length_mask);
+    const auto rise =
+        static_cast<std::int32_t>((walk >> prepared_rise_shift) & prepared_length_mask);
+    const std::uint32_t x_negative = (walk >> 29) & 1u;
+    const std::uint32_t y_negative = (walk >> 30) & 1u;
+    // Selects by masks, as clipped_fine_walk: g++ makes branches of these selects (and of
+    // std::max of three), and the orientation of a cut line is unpredictable.
+    const std::int64_t x_major_mask = -static_cast<std::int64_t>((walk >> 28) & 1u);
+    const auto pick = [x_major_mask](std::int64_t if_y_major, std::int64_t if_x_major) {
+        return if_y_major ^ ((if_y_major ^ if_x_major) & x_major_mask);
+    };
+    const auto larger = [](std::int64_t p, std::int64_t q) {
+        return std::max(p, q);
+    };
+    const auto smaller = [](std::int64_t p, std::int64_t q) {
+        return std::min(p, q);
+    };
+    const auto negated_if = [](std::int64_t v, std::uint32_t negative) {
+        const std::int64_t mask = -static_cast<std::int64_t>(negative);
+        return (v ^ mask) - mask;
+    };
+    const std::int64_t x = negated_if(a.x, x_negative);
+    const std::int64_t y = negated_if(a.y, y_negative);
+    const std::int64_t x_first = near_x_[x_negative] - x;
+    const std::int64_t x_last = far_x_[x_negative] - x;
+    const std::int64_t y_first = near_y_[y_negative] - y;
+    const std::int64_t y_last = far_y_[y_negative] - y;
+    const std::int64_t offset_lo = pick(x_first, y_first);
+    const std::int64_t offset_hi = pick(x_last, y_last);
+    if (offset_lo > rise || offset_hi < 0) {
+        return; // the line's box misses the clip box across its minor axis
+    }
+    const std::int64_t first_major = pick(y_first, x_first);
+    const std::int64_t last_major = pick(y_last, x_last);
+    const std::int32_t toward = static_cast<std::int32_t>(walk) >> 31; // all ones: bias steps - 1
+    const std::int32_t bias = steps + toward;
+    // A horizontal or vertical line (rise 0) has offset 0 all along, inside the box here.
+    const std::int32_t divisor = 2 * rise + (rise == 0);
+    const auto lo = static_cast<std::int32_t>(larger(offset_lo, 0));
+    const auto hi = static_cast<std::int32_t>(smaller(offset_hi, rise));
+    // lo = 0 gives at most 0 (truncation of a numerator below the divisor).
+    const std::int32_t first_minor = (2 * steps * lo - bias + divisor - 1) / divisor;
+    const std::int32_t within = (2 * steps * (hi + 1) - 1 - bias) / divisor;
+    // rise 0: no bound (steps); else within.
+    const std::int32_t last_minor =
+        within ^ ((within ^ steps) & -static_cast<std::int32_t>(rise == 0));
+    const std::int64_t first = larger(larger(first_major, first_minor), 0);
+    const std::int64_t last = smaller(smaller(last_major, last_minor), steps);
+    if (first > last) {
+        return;
+    }
+    const ShortStepReciprocal reciprocal = fine_reciprocal(static_cast<std::uint64_t>(steps));
+    const std::uint64_t step = static_cast<std::uint64_t>(rise) * reciprocal.unit;
+    const std::uint64_t start =
+        (std::uint64_t{1} << (fine_fraction_bits - 1)) -
+        (reciprocal.half_over_steps & static_cast<std::uint64_t>(std::int64_t{toward}));
+    const Deltas& deltas = deltas_[(walk >> 28) & 7];
+    const auto bytes = [](std::int64_t pixels, std::ptrdiff_t delta) {
+        return static_cast<std::uintptr_t>(pixels) * static_cast<std::uintptr_t>(delta) *
+               sizeof(std::uint32_t);
+    };
+    const std::uintptr_t origin = address(a.x, a.y);
+    const auto last_offset = static_cast<std::int64_t>(
+        (start + static_cast<std::uint64_t>(last) * step) >> fine_fraction_bits);
+    auto* const end = reinterpret_cast<std::uint32_t*>(origin + bytes(last, deltas.major) +
+                                                       bytes(last_offset, deltas.minor));
+    assert(canvas_.clip().contains(
+        static_cast<int>(a.x + (x_negative != 0 ? -1 : 1) * pick(last_offset, last)),
+        static_cast<int>(a.y + (y_negative != 0 ? -1 : 1) * pick(last, last_offset))));
+    fine_walk_pixels(origin + bytes(first, deltas.major), deltas.major, deltas.minor,
+                     start + static_cast<std::uint64_t>(first) * step, step,
+                     static_cast<std::uint64_t>(last - first + 1), end, value);
+}
+
+void PreparedCanvas::stroke(std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                            LineAlgorithm algorithm, Containment containment) {
+    const DeviceBox& clip = canvas_.clip();
+    if (clip.empty() || vertices.empty()) {
+        return;
+    }
+    if (vertices.size() == 1) {
+        canvas_.plot(vertices[0].x, vertices[0].y, Color{argb});
+        return;
+    }
+    const PreparedVertex* v = vertices.data();
+    const std::size_t lines = vertices.size() - 1;
+    if (containment == Containment::Inside) {
+        for (std::size_t i = 0; i < lines; ++i) {
+            assert(clip.contains(v[i].x, v[i].y) && clip.contains(v[i + 1].x, v[i + 1].y));
+            walk(v[i], v[i + 1], algorithm, argb);
+        }
+        return;
+    }
+    const VertexCoder code_of(clip);
+    unsigned code_a = code_of(v[0]);
+    for (std::size_t i = 0; i < lines; ++i) {
+        const unsigned code_b = code_of(v[i + 1]);
+        if ((code_a | code_b) == 0) {
+            walk(v[i], v[i + 1], algorithm, argb);
+        } else if ((code_a & code_b) == 0) {
+            cut(v[i], v[i + 1], algorithm, argb);
+        }
+        code_a = code_b;
+    }
+}
+
+void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                     LineAlgorithm algorithm, Containment containment) {
+    PreparedCanvas(canvas).stroke(vertices, argb, algorithm, containment);
 }
 
 void stroke_polyline_reference(Canvas& canvas, std::span<const Point> points,

@@ -438,6 +438,118 @@ opaque_walk_memory(std::uint32_t* p, std::ptrdiff_t stride, std::int64_t dx, std
     return steps;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Prepared polylines: opaque solid 1-pixel lines between integer pixels whose walks are set up
+// once (line art keeps them between frames) and drawn into any clip box.
+
+// How a prepared line is drawn: the 44-bit walk, a row fill (dy = 0), or, for 2^14 steps or
+// more (never inside a frame), the general clipped walk.
+enum class PreparedForm : std::uint32_t { Fine, Horizontal, Long };
+
+// A vertex of a prepared polyline: its pixel, and the set-up of the walk of the line to the
+// next vertex (if any) that opaque_walk_memory would compute from the two pixels:
+//     walk = steps | rise << 14 | x_major << 28 | x_negative << 29 | y_negative << 30
+//            | toward << 31
+// (steps and rise only in the Fine and Horizontal forms; toward: the tie goes towards the
+// vertex). 16 bytes, as the device point it replaces.
+struct PreparedVertex {
+    std::int32_t x = 0;
+    std::int32_t y = 0;
+    std::uint32_t walk = 0;
+    PreparedForm form = PreparedForm::Fine;
+};
+
+// Vertex pixels lie in (-2^30, 2^30) (pixel_of's range), so that their differences fit in 32
+// bits and a vertex address is one product away.
+inline constexpr std::int32_t prepared_coordinate_limit = std::int32_t{1} << 30;
+
+inline constexpr int prepared_rise_shift = 14;
+inline constexpr std::uint32_t prepared_length_mask = (std::uint32_t{1} << 14) - 1;
+
+// Sets up a's walk and form for the line from a's pixel to b's (both within
+// prepared_coordinate_limit: the differences fit in 32 bits). In 32-bit arithmetic and
+// selects: a recording prepares lines of unpredictable orientations.
+constexpr void prepare_line(PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm) {
+    const std::uint32_t dx = static_cast<std::uint32_t>(b.x) - static_cast<std::uint32_t>(a.x);
+    const std::uint32_t dy = static_cast<std::uint32_t>(b.y) - static_cast<std::uint32_t>(a.y);
+    const std::uint32_t x_negative = dx >> 31;
+    const std::uint32_t y_negative = dy >> 31;
+    const std::uint32_t adx = (dx ^ (0u - x_negative)) + x_negative;
+    const std::uint32_t ady = (dy ^ (0u - y_negative)) + y_negative;
+    const std::uint32_t x_major = ady <= adx;
+    const std::uint32_t steps = x_major != 0 ? adx : ady;
+    const std::uint32_t rise = x_major != 0 ? ady : adx;
+    // As opaque_walk_memory: the tie goes towards a when the major (Bresenham) or minor (DDA)
+    // delta is negative.
+    const std::uint32_t major_negative = x_major != 0 ? x_negative : y_negative;
+    const std::uint32_t minor_negative = x_negative ^ y_negative ^ major_negative;
+    const std::uint32_t toward =
+        algorithm == LineAlgorithm::Bresenham ? major_negative : minor_negative;
+    const std::uint32_t flags = x_major << 28 | x_negative << 29 | y_negative << 30 | toward << 31;
+    const bool fine = steps < fine_walk_limit;
+    a.walk = fine ? (steps | rise << prepared_rise_shift | flags) : flags;
+    a.form = !fine ? PreparedForm::Long : dy == 0 ? PreparedForm::Horizontal : PreparedForm::Fine;
+}
+
+// prepare_line for the lines between consecutive pixels, (x[i], y[i]) to (x[i + 1], y[i + 1])
+// for i < count - 1: their walks in walk[i] and forms in form[i], the same values. Four lines
+// at a time with SSE2 (a recording's set-up: ~45 instructions a line one by one).
+void prepare_lines(const std::int32_t* x, const std::int32_t* y, std::size_t count,
+                   LineAlgorithm algorithm, std::uint32_t* walk, PreparedForm* form);
+
+// Where a prepared polyline lies against the clip box: Inside when every vertex is in it (the
+// caller knows it from a box; no vertex is then classified), else Across.
+enum class Containment : std::uint8_t { Inside, Across };
+
+// The pixels of stroke_shape(canvas, points, Open, Stroke{Color{argb}, 0xFFFF, 1, algorithm})
+// for points naming the vertices' pixels (one vertex: its pixel), the vertices prepared by
+// prepare_line with `algorithm`. Lines inside the clip box go straight to the pixel loop; a
+// line beyond one side costs a test of its vertices' codes; a cut line computes its first and
+// last visible steps from the prepared set-up.
+void stroke_prepared(Canvas& canvas, std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                     LineAlgorithm algorithm, Containment containment);
+
+// stroke_prepared for many polylines on one canvas (the runs of a segment's line art): the
+// canvas's memory and the memory steps of the eight walk directions found once.
+class PreparedCanvas {
+public:
+    explicit PreparedCanvas(Canvas& canvas);
+
+    const DeviceBox& clip() const { return canvas_.clip(); }
+
+    // stroke_prepared(canvas, vertices, argb, algorithm, containment).
+    void stroke(std::span<const PreparedVertex> vertices, std::uint32_t argb,
+                LineAlgorithm algorithm, Containment containment);
+
+private:
+    struct Deltas {
+        std::ptrdiff_t major = 0; // pixels in memory
+        std::ptrdiff_t minor = 0;
+    };
+
+    // The address of pixel (x, y) as an integer (wrapping, as the walks' positions).
+    std::uintptr_t address(std::int32_t x, std::int32_t y) const {
+        return reinterpret_cast<std::uintptr_t>(bottom_) +
+               (static_cast<std::uintptr_t>(x) -
+                static_cast<std::uintptr_t>(y) * static_cast<std::uintptr_t>(stride_)) *
+                   sizeof(std::uint32_t);
+    }
+    void walk(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+              std::uint32_t value);
+    void cut(const PreparedVertex& a, const PreparedVertex& b, LineAlgorithm algorithm,
+             std::uint32_t value);
+
+    Canvas& canvas_;
+    std::uint32_t* bottom_; // device row 0
+    std::ptrdiff_t stride_;
+    std::array<Deltas, 8> deltas_{};
+    // Indexed by the delta's sign bit (1: negative).
+    std::array<std::int64_t, 2> near_x_{};
+    std::array<std::int64_t, 2> far_x_{};
+    std::array<std::int64_t, 2> near_y_{};
+    std::array<std::int64_t, 2> far_y_{};
+};
+
 // Solid 1-pixel lines in opaque colours on one canvas, for a caller that draws many: a line
 // whose end points both name pixels in the clip box is walked straight on the memory, with no
 // clipping set-up; any other goes to stroke_line. The pixels and the phase are stroke_line's
