@@ -259,23 +259,9 @@ void clear_row(std::uint32_t* p, int n, std::uint32_t v, const std::uint32_t* ah
         raster::fill_pixels(p, n, v);
         return;
     }
+    // fill_pixels of a constant 16: two cache lines of stores, no loop left.
     const auto store16 = [v](std::uint32_t* q) {
-        q[0] = v;
-        q[1] = v;
-        q[2] = v;
-        q[3] = v;
-        q[4] = v;
-        q[5] = v;
-        q[6] = v;
-        q[7] = v;
-        q[8] = v;
-        q[9] = v;
-        q[10] = v;
-        q[11] = v;
-        q[12] = v;
-        q[13] = v;
-        q[14] = v;
-        q[15] = v;
+        raster::fill_pixels(q, 16, v);
     };
     int i = 0;
     for (; i + 32 <= n; i += 32) {
