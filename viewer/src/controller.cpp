@@ -214,6 +214,13 @@ const Framebuffer& Controller::draw() {
         lines.push_back(fmt::format("{}x{}  clip {}  {} redraw, {} threads", back.width(),
                                     back.height(), clipping_ == Clipping::On ? "on" : "off",
                                     stats.full ? "full" : "incremental", stats.threads));
+        if (!stats.full) {
+            // What the incremental frame cost, and whether the display file's journal named
+            // the changed segments (else every row was compared).
+            lines.push_back(fmt::format(
+                "damage {} rects, {} px, {} segments{}", stats.damaged_rects, stats.damaged_pixels,
+                stats.segments_drawn, stats.from_journal ? ", from the journal" : ""));
+        }
         draw_text_box(back, lines, Corner::TopRight, overlay_text_color);
     }
     if (overlays_.help) {
