@@ -1326,9 +1326,10 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
     // from the display file's journal when it can say, else from a pass over every row.
     std::vector<DeviceBox>& damage = s.frame_damage;
     damage.clear();
-    const bool journaled = s.options.incremental == Incremental::On && old.valid && !old.whole &&
-                           old.view == view &&
-                           s.patch_from_journal(file, *space, view, rows, damage);
+    // The last picture can be patched: incremental frames, one shown, under this view.
+    const bool follows = s.options.incremental == Incremental::On && old.valid && old.view == view;
+    const bool journaled =
+        follows && !old.whole && s.patch_from_journal(file, *space, view, rows, damage);
     bool whole = false;
     bool can_patch = journaled;
     if (!journaled) {
@@ -1337,8 +1338,7 @@ const Framebuffer& Renderer::render_frame(const DisplayFile& file, const View& r
         whole = s.bounds_in_order(rows, now);
         s.index_strips(space->clip_pixels);
         now.whole = whole;
-        can_patch =
-            s.options.incremental == Incremental::On && old.valid && !whole && old.view == view;
+        can_patch = follows && !whole;
         if (can_patch) {
             s.add_changes_of(old, now, damage);
         }
