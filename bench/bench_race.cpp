@@ -31,7 +31,7 @@ using df::bench::WorkloadSize;
 constexpr std::string_view all_implementations[] = {"ours",  "ours-2t",  "textbook",
                                                     "cairo", "cairo-aa", "sdl2"};
 // Not run unless asked for: our one-thread frame laid out whole or always in bands.
-constexpr std::string_view layout_implementations[] = {"ours-whole", "ours-bands"};
+constexpr std::string_view layout_implementations[] = {"ours-whole", "ours-bands", "ours-in-order"};
 
 struct Options {
     int runs = 7;
@@ -54,7 +54,8 @@ void print_usage() {
         "  --impl     implementations among ours ours-2t textbook cairo cairo-aa sdl2 (default "
         "all)\n"
         "             and ours-whole (the frame drawn whole), ours-bands (always in bands of\n"
-        "             $DF_BAND_ROWS rows): one-thread layouts to compare\n"
+        "             $DF_BAND_ROWS rows), ours-in-order (as ours, each band's commands in\n"
+        "             order: no front-to-back fills): one-thread layouts to compare\n"
         "  --quick    the first 1 % of each workload (W6/W7: 100 objects): a smoke test\n"
         "  --check    exit 1 unless ours, ours-2t and textbook draw identical pixels, ours and "
         "cairo\n"
@@ -156,6 +157,9 @@ std::unique_ptr<Painter> make_painter(std::string_view name) {
     }
     if (name == "ours-bands") {
         return df::bench::make_our_layout_painter(df::bench::OurLayout::Bands);
+    }
+    if (name == "ours-in-order") {
+        return df::bench::make_our_layout_painter(df::bench::OurLayout::InOrder);
     }
     if (name == "textbook") {
         return df::bench::make_textbook_painter();
@@ -508,8 +512,14 @@ std::vector<Target> targets_of(const Options& options, const std::vector<Row>& r
             }
             break;
         case WorkloadId::W5r:
-            // 1,000 rectangles of 100x100 pixels: ns per rectangle to pixels per ns.
-            out.push_back({row.id, "Gpix/s", 10000.0 / *ours, 12.0});
+            // 1,000 rectangles of 100x100 pixels: ns per rectangle to pixels per ns, on this
+            // machine and, as W2's and W6's absolute targets, at the reference scale (this
+            // machine's stores run the textbook's W5r 4-8x slower than the reference machine).
+            out.push_back({row.id, "Gpix/s on this machine", 10000.0 / *ours, 12.0});
+            if (const auto t = median_of(options, row, "textbook"); t && *t > 0.0) {
+                out.push_back({row.id, "Gpix/s at the reference scale",
+                               10000.0 / (*ours * 3915.0 / *t), 12.0});
+            }
             break;
         case WorkloadId::W6:
             scaled(2.65, 1.5, "ms");

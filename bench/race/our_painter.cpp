@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace df::bench {
@@ -98,7 +99,9 @@ private:
 
 // One thread, one way of laying the frame out, to compare them in one run: "ours-whole" clears
 // the frame and draws it whole (pipeline::draw_segments, the plain path); "ours-bands" always
-// draws it in bands of DF_BAND_ROWS rows (default: the library's), whatever the picture.
+// draws it in bands of DF_BAND_ROWS rows (default: the library's), whatever the picture;
+// "ours-in-order" lays it out as df::render does but draws each band's commands in order (no
+// front-to-back painting of opaque fills).
 class LayoutPainter final : public Painter {
 public:
     explicit LayoutPainter(OurLayout layout) : layout_(layout), target_(frame_width, frame_height) {
@@ -107,11 +110,23 @@ public:
         if (const char* rows = std::getenv("DF_BAND_ROWS")) {
             how_.band_rows = std::max(1, std::atoi(rows));
         }
-        how_.banding = pipeline::Banding::Always;
+        how_.banding =
+            layout == OurLayout::InOrder ? pipeline::Banding::Auto : pipeline::Banding::Always;
+        if (layout == OurLayout::InOrder) {
+            how_.front_to_back_from = std::numeric_limits<double>::infinity();
+        }
     }
 
     std::string_view name() const override {
-        return layout_ == OurLayout::Whole ? "ours-whole" : "ours-bands";
+        switch (layout_) {
+        case OurLayout::Whole:
+            return "ours-whole";
+        case OurLayout::Bands:
+            return "ours-bands";
+        case OurLayout::InOrder:
+            break;
+        }
+        return "ours-in-order";
     }
     bool supports(PrimitiveKind) const override { return true; }
 

@@ -47,7 +47,9 @@ public:
 
 // threads: 1 ("ours") or more ("ours-2t" for 2), see our_painter.cpp.
 std::unique_ptr<Painter> make_our_painter(unsigned threads);
-enum class OurLayout : std::uint8_t { Whole, Bands };
+// Whole: cleared and drawn whole; Bands: always in bands; InOrder: as "ours" (bands when the
+// probe says so) but every band drawn in order, without painting opaque fills front to back.
+enum class OurLayout : std::uint8_t { Whole, Bands, InOrder };
 std::unique_ptr<Painter> make_our_layout_painter(OurLayout layout);
 std::unique_ptr<Painter> make_textbook_painter();
 enum class CairoAntialias : std::uint8_t { None, Default };

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <random>
@@ -185,6 +186,98 @@ df::DisplayFile random_file(std::mt19937_64& rng, int width, int height) {
     return file;
 }
 
+// Mostly opaque fills, the commands a band paints front to back (bars, polygons, whole filled
+// circles and ellipses, solid or patterned, outlined or not), piled up so that they cover the
+// frame many times over, with now and then what is not painted so: a translucent fill, a line,
+// a text, a pie slice, a hollow circle.
+df::DisplayFile fill_heavy_file(std::mt19937_64& rng, int width, int height) {
+    const auto coordinate = [&](int extent) {
+        return static_cast<double>(rng() % static_cast<unsigned>(extent + 40)) - 20 +
+               static_cast<double>(rng() % 4) * 0.25;
+    };
+    const auto point = [&] {
+        return Point{coordinate(width), coordinate(height)};
+    };
+    const auto opaque = [&] {
+        return df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+    };
+    df::DisplayFile file;
+    const int segments = 1 + static_cast<int>(rng() % 3);
+    for (int s = 1; s <= segments; ++s) {
+        file.create_segment(static_cast<df::SegmentName>(s));
+        const int n = 5 + static_cast<int>(rng() % 40);
+        for (int k = 0; k < n; ++k) {
+            const auto roll = rng() % 20;
+            if (roll < 2) {
+                file.set_fill(static_cast<df::FillStyle>(3 + rng() % 11), opaque(), rng());
+            } else if (roll == 2) {
+                file.set_fill(df::FillStyle::Solid,
+                              df::Color{0x80000000u | (opaque().argb & 0xFFFFFF)});
+            } else {
+                file.set_fill(df::FillStyle::Solid, opaque());
+            }
+            if (rng() % 6 == 0) {
+                file.set_color(opaque());
+                file.set_line_width(rng() % 4 == 0 ? 3 : 1);
+            }
+            const double radius = static_cast<double>(rng() % static_cast<unsigned>(width + 1));
+            switch (rng() % 16) {
+            case 0:
+            case 1:
+            case 2:
+            case 3: {
+                const Point a = point();
+                file.bar(a, {a.x + coordinate(width) / 2, a.y + coordinate(height) / 2});
+                break;
+            }
+            case 4:
+            case 5:
+            case 6: {
+                std::vector<Point> p(3 + rng() % 6);
+                for (Point& q : p) {
+                    q = point();
+                }
+                file.polygon(p);
+                break;
+            }
+            case 7:
+            case 8:
+            case 9:
+                file.fill_circle(point(), radius / 2);
+                break;
+            case 10:
+            case 11:
+                file.fill_ellipse(point(), radius / 2, static_cast<double>(rng() % 50));
+                break;
+            case 12:
+                file.move(point());
+                file.line(point());
+                break;
+            case 13:
+                file.text(point(), "behind");
+                break;
+            case 14:
+                file.pie_slice(point(), radius / 3, static_cast<double>(rng() % 360),
+                               static_cast<double>(rng() % 360));
+                break;
+            default:
+                file.circle(point(), radius / 3);
+                break;
+            }
+        }
+        file.close_segment();
+        if (rng() % 3 == 0) {
+            file.set_transform(static_cast<df::SegmentName>(s),
+                               df::Transform2D::rotate_about(static_cast<double>(rng() % 360),
+                                                             {width / 2.0, height / 2.0}));
+        }
+        if (rng() % 5 == 0) {
+            file.set_highlighting(static_cast<df::SegmentName>(s), df::Highlighting::On);
+        }
+    }
+    return file;
+}
+
 // The plain path: every row cleared, then the segments drawn on the whole clip box.
 df::Framebuffer whole(const df::DisplayFile& file, const df::View& view) {
     df::Framebuffer frame(view.width, view.height, view.background);
@@ -245,6 +338,8 @@ TEST_CASE("A picture drawn in bands of recorded geometry equals the picture draw
             how.band_rows = rows;
             how.banding = df::pipeline::Banding::Always;
             CHECK(differing(banded(file, view, how), expected) == 0);
+            how.front_to_back_from = 0.0;
+            CHECK(differing(banded(file, view, how), expected) == 0);
         }
         df::pipeline::BandedDraw automatic;
         automatic.band_rows = 1 + static_cast<int>(rng() % 40);
@@ -254,6 +349,52 @@ TEST_CASE("A picture drawn in bands of recorded geometry equals the picture draw
         df::Framebuffer rendered;
         df::render(file, view, rendered);
         CHECK(differing(rendered, expected) == 0);
+    }
+}
+
+TEST_CASE("Opaque fills painted front to back through a coverage mask equal the fills drawn in "
+          "order") {
+    const std::uint64_t seed = 20261215;
+    std::mt19937_64 rng(seed);
+    for (int trial = 0; trial < 300; ++trial) {
+        CAPTURE(seed, trial);
+        const int width = 1 + static_cast<int>(rng() % 200);
+        const int height = 1 + static_cast<int>(rng() % 120);
+        df::View view;
+        view.width = width;
+        view.height = height;
+        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+        if (rng() % 4 == 0) {
+            view.viewport = df::Box{width * 0.1, height * 0.2, width * 0.8, height * 0.9};
+            view.window = df::Box{0, 0, static_cast<double>(width), static_cast<double>(height)};
+        }
+        const df::DisplayFile file = fill_heavy_file(rng, width, height);
+        const df::Framebuffer expected = whole(file, view);
+        for (const int rows : {1, 3, 16, 64, 1000}) {
+            CAPTURE(width, height, rows);
+            df::pipeline::BandedDraw how;
+            how.band_rows = rows;
+            how.banding = df::pipeline::Banding::Always;
+            how.front_to_back_from = 0.0; // whenever a band's list ends in opaque fills
+            CHECK(differing(banded(file, view, how), expected) == 0);
+            how.front_to_back_from = df::pipeline::BandedDraw{}.front_to_back_from;
+            CHECK(differing(banded(file, view, how), expected) == 0);
+        }
+        // One thread's rows of a frame drawn on several, front to back.
+        df::pipeline::BandedDraw part;
+        part.first_row = static_cast<int>(rng() % static_cast<unsigned>(height));
+        part.last_row = part.first_row + static_cast<int>(rng() % static_cast<unsigned>(height));
+        part.band_rows = 1 + static_cast<int>(rng() % 24);
+        part.front_to_back_from = 0.0;
+        CAPTURE(part.first_row, part.last_row, part.band_rows);
+        const df::Framebuffer got = banded(file, view, part);
+        std::size_t wrong = 0;
+        for (int y = part.first_row; y <= std::min(part.last_row, height - 1); ++y) {
+            for (int x = 0; x < width; ++x) {
+                wrong += got.at(x, height - 1 - y) != expected.at(x, height - 1 - y);
+            }
+        }
+        CHECK(wrong == 0);
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace df::pipeline {
 
@@ -47,6 +48,74 @@ struct Player {
     void operator()(const band_command::Text& c) const {
         sink.text(c.anchor, std::string_view(chars + c.first, c.count), c.scale, c.direction,
                   c.color);
+    }
+};
+
+bool opaque(const raster::Paint& paint) {
+    return paint.color.opaque() && (!paint.patterned || paint.background.opaque());
+}
+
+// Whether a command paints only opaque spans through Canvas::span, each of its pixels once:
+// RasterSink's box, its polygon interior (the scan line's runs are disjoint) and its whole
+// filled conic (whose outline of width 1 is part of the same rows). Painted front to back
+// through a coverage mask such a command gives the pixels it gives drawn in order.
+struct OpaqueFill {
+    bool operator()(const band_command::Box& c) const { return opaque(c.paint); }
+    bool operator()(const band_command::ClippedFill& c) const { return opaque(c.paint); }
+    bool operator()(const band_command::Conic& c) const {
+        const AreaStyle& style = c.style;
+        return c.part == ConicPart::Whole && c.filled == Filled::Yes && style.paint &&
+               opaque(*style.paint) &&
+               (!style.outline || (style.outline->width == 1 && style.outline->color.opaque()));
+    }
+    template <class Other>
+    bool operator()(const Other&) const {
+        return false;
+    }
+};
+
+// About how many pixels and rows of the box `area` a command that OpaqueFill accepts paints:
+// its box's there, the pixels times the share of its box a disc fills (pi/4) or a polygon (1/2,
+// as the probe has it).
+struct FillEstimate {
+    const Point* points;
+    raster::DeviceBox area;
+
+    struct Cover {
+        double pixels = 0.0;
+        double rows = 0.0;
+    };
+    Cover in_area(double share, double x0, double y0, double x1, double y1) const {
+        const double w = std::min<double>(x1, area.x1 + 1.0) - std::max<double>(x0, area.x0);
+        const double h = std::min<double>(y1, area.y1 + 1.0) - std::max<double>(y0, area.y0);
+        return w > 0.0 && h > 0.0 ? Cover{share * w * h, h} : Cover{};
+    }
+    Cover operator()(const band_command::Box& c) const {
+        return in_area(1.0, std::min(c.a.x, c.b.x), std::min(c.a.y, c.b.y), std::max(c.a.x, c.b.x),
+                       std::max(c.a.y, c.b.y));
+    }
+    Cover operator()(const band_command::ClippedFill& c) const {
+        double x0 = points[c.first].x;
+        double x1 = x0;
+        double y0 = points[c.first].y;
+        double y1 = y0;
+        for (std::uint32_t i = c.first + 1; i < c.first + c.count; ++i) {
+            x0 = std::min(x0, points[i].x);
+            x1 = std::max(x1, points[i].x);
+            y0 = std::min(y0, points[i].y);
+            y1 = std::max(y1, points[i].y);
+        }
+        return in_area(0.5, x0, y0, x1, y1);
+    }
+    Cover operator()(const band_command::Conic& c) const {
+        const double rx = c.conic.rx;
+        const double ry = c.conic.circle ? c.conic.rx : c.conic.ry;
+        return in_area(0.785, c.conic.cx - rx, c.conic.cy - ry, c.conic.cx + rx + 1.0,
+                       c.conic.cy + ry + 1.0);
+    }
+    template <class Other>
+    Cover operator()(const Other&) const {
+        return {};
     }
 };
 
@@ -284,6 +353,19 @@ void BandedSink::probe_done() {
     }
 }
 
+std::size_t BandedSink::opaque_fills_from(std::span<const std::uint32_t> list,
+                                          std::span<const BandCommand> commands, bool lines_after) {
+    std::size_t from = list.size();
+    if (lines_after) {
+        return from;
+    }
+    while (from > 0 && (list[from - 1] & line_run) == 0 &&
+           std::visit(OpaqueFill{}, commands[list[from - 1]])) {
+        --from;
+    }
+    return from;
+}
+
 void BandedSink::flush() {
     const int rows = how_.band_rows;
     // From the top band down and each band's rows from its top, so that the clear runs
@@ -291,30 +373,73 @@ void BandedSink::flush() {
     for (int b = band_count_ - 1; b >= 0; --b) {
         const int y0 = first_row_ + b * rows;
         const int y1 = std::min(last_row_, y0 + rows - 1);
-        if (!cleared_) {
+        std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];
+        const std::size_t recorded = thin_lines_ ? lines_in(static_cast<std::size_t>(b)) : 0;
+        const raster::DeviceBox band =
+            intersect(clip_, raster::DeviceBox{0, y0, frame_.width - 1, y1});
+        // The list's entries [0, behind) are drawn in order, then [behind, end) front to back
+        // when the stores that saves outweigh the mask's cost per span (see BandedDraw).
+        std::size_t behind = list.size();
+        if (how_.front_to_back_from < std::numeric_limits<double>::infinity() && !band.empty()) {
+            const std::size_t from = opaque_fills_from(
+                list, commands_,
+                thin_lines_ && recorded > lines_marked_[static_cast<std::size_t>(b)]);
+            const FillEstimate estimate{points_.data(), band};
+            FillEstimate::Cover cover;
+            for (std::size_t i = from; i < list.size(); ++i) {
+                const FillEstimate::Cover c = std::visit(estimate, commands_[list[i]]);
+                cover.pixels += c.pixels;
+                cover.rows += c.rows;
+            }
+            const double area =
+                (band.x1 - band.x0 + 1.0) * static_cast<double>(band.y1 - band.y0 + 1);
+            // times covered x pixels per span >= front_to_back_from
+            if (from < list.size() &&
+                cover.pixels * cover.pixels >= how_.front_to_back_from * area * cover.rows) {
+                behind = from;
+            }
+        }
+        // When all the band holds is such fills, the clear comes last, behind them all.
+        const bool clear_behind = !cleared_ && behind == 0 && !list.empty();
+        if (!cleared_ && !clear_behind) {
             for (int r = frame_.height - 1 - y1; r <= frame_.height - 1 - y0; ++r) {
                 raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
             }
         }
-        std::vector<std::uint32_t>& list = bands_[static_cast<std::size_t>(b)];
-        const std::size_t recorded = thin_lines_ ? lines_in(static_cast<std::size_t>(b)) : 0;
         if (list.empty() && recorded == 0) {
             continue;
         }
-        raster::Canvas canvas(frame_,
-                              intersect(clip_, raster::DeviceBox{0, y0, frame_.width - 1, y1}));
+        raster::Canvas canvas(frame_, band);
         RasterSink sink(canvas, clip_rect_, LinePath::Fast);
         const Player player{sink, points_.data(), chars_.data()};
         band_command::ThinLine* const lines =
             thin_lines_ ? band_lines_[static_cast<std::size_t>(b)].data() : nullptr;
         std::size_t lines_drawn = 0;
-        for (const std::uint32_t entry : list) {
+        for (std::size_t i = 0; i < behind; ++i) {
+            const std::uint32_t entry = list[i];
             if (entry & line_run) {
                 const std::size_t to = entry & ~line_run;
                 draw_thin_lines({lines + lines_drawn, to - lines_drawn}, y0, y1);
                 lines_drawn = to;
             } else {
                 std::visit(player, commands_[entry]);
+            }
+        }
+        if (behind < list.size()) {
+            coverage_.reset(frame_.width, y0, y1);
+            canvas.paint_behind(&coverage_);
+            for (std::size_t i = list.size(); i-- > behind;) {
+                std::visit(player, commands_[list[i]]);
+            }
+            canvas.paint_behind(nullptr);
+            if (clear_behind && frame_.width > 0) {
+                const std::uint32_t argb = background_.argb;
+                for (int y = y1; y >= y0; --y) {
+                    std::uint32_t* const r = frame_.row(frame_.height - 1 - y);
+                    coverage_.cover(y, 0, frame_.width - 1, [r, argb](int from, int to) {
+                        raster::fill_pixels(r + from, to - from + 1, argb);
+                    });
+                }
             }
         }
         list.clear();

@@ -15,6 +15,7 @@
 #include "pipeline/draw.hpp"
 #include "pipeline/raster_sink.hpp"
 #include "pipeline/segment_walker.hpp"
+#include "raster/coverage_mask.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -266,6 +267,11 @@ private:
     void record(const BandCommand& command, const DeviceBounds& bounds, Work work);
     std::uint32_t keep_points(std::span<const Point> points);
     void flush();
+    // The index in a band's list from which every entry is a command that front_to_back can
+    // paint (see opaque_fill), list.size() when the last is not; lines_after: ThinLines
+    // recorded after the list's last entry (drawn last), which leave nothing to paint so.
+    static std::size_t opaque_fills_from(std::span<const std::uint32_t> list,
+                                         std::span<const BandCommand> commands, bool lines_after);
     void probe_done();
 
     PixelView frame_;
@@ -280,7 +286,8 @@ private:
     bool direct_ = false;
     raster::Canvas whole_;
     RasterSink direct_sink_;
-    raster::Canvas nowhere_; // an empty clip box: runs a pattern phase on without drawing
+    raster::Canvas nowhere_;        // an empty clip box: runs a pattern phase on without drawing
+    raster::CoverageMask coverage_; // a band's pixels painted so far, front to back
 
     std::vector<BandCommand> commands_;
     std::vector<Point> points_;

@@ -46,6 +46,14 @@ struct BandedDraw {
     // primitive below which the picture is drawn directly (see BandedSink::Work).
     std::size_t probe = 16;
     double work_threshold = 48.0;
+    // A band whose list ends in opaque fills (boxes, polygons, whole filled conics) paints
+    // those front to back through a coverage mask, the last first, each pixel once (and the
+    // background, when nothing comes before them, only where none lies), when by their boxes
+    // they would cover the band c times over in spans of s pixels on average with c * s at
+    // least this: the stores saved grow with both, the mask's cost is per span (the crossing
+    // measured near 600: 4 times over in spans of 150 pixels, 12 in spans of 50; see
+    // docs/algorithms/fast-paths.md). 0: whenever the list ends so; infinity: never.
+    double front_to_back_from = 600.0;
     // The device rows [first_row, last_row] that are cleared and drawn (the frame's other rows
     // are left as they are): one thread's band of a frame drawn on several. last_row < 0: every
     // row of the frame.

@@ -3,6 +3,8 @@
 // box: plot() checks it, span() clips once and then fills with a tight loop.
 #pragma once
 
+#include "raster/coverage_mask.hpp"
+
 #include <df/color.hpp>
 #include <df/framebuffer.hpp>
 
@@ -123,13 +125,24 @@ public:
     // Memory row of device row y.
     std::uint32_t* row(int y) const { return view_.row(view_.height - 1 - y); }
 
+    // Spans painted front to back from here on (nullptr: as they come): through the mask, which
+    // must hold the clip box's rows and columns; only opaque spans then, and no plots.
+    void paint_behind(CoverageMask* coverage) {
+        assert(coverage == nullptr || (clip_.empty() || (coverage->first_row() <= clip_.y0 &&
+                                                         coverage->last_row() >= clip_.y1 &&
+                                                         coverage->width() > clip_.x1)));
+        coverage_ = coverage;
+    }
+    bool painting_behind() const { return coverage_ != nullptr; }
+
     void plot(int x, int y, Color c) {
+        assert(coverage_ == nullptr);
         if (clip_.contains(x, y)) {
             plot_unchecked(x, y, c);
         }
     }
     void plot_unchecked(int x, int y, Color c) {
-        assert(clip_.contains(x, y));
+        assert(clip_.contains(x, y) && coverage_ == nullptr);
         std::uint32_t& p = row(y)[x];
         p = c.opaque() ? c.argb : blend_over(p, c.argb);
     }
@@ -142,6 +155,13 @@ public:
         x0 = std::max(x0, clip_.x0);
         x1 = std::min(x1, clip_.x1);
         if (x0 > x1) {
+            return;
+        }
+        if (coverage_ != nullptr) [[unlikely]] {
+            assert(c.opaque());
+            std::uint32_t* const r = row(y);
+            coverage_->cover(y, x0, x1,
+                             [r, c](int a, int b) { fill_pixels(r + a, b - a + 1, c.argb); });
             return;
         }
         std::uint32_t* p = row(y) + x0;
@@ -182,12 +202,30 @@ public:
             period[k + 8] = period[k];
         }
         std::uint32_t* p = row(y);
+        if (coverage_ != nullptr) [[unlikely]] {
+            assert(paint.color.opaque() && paint.background.opaque());
+            coverage_->cover(y, x0, x1,
+                             [p, &period](int a, int b) { periodic_run(p, a, b, period); });
+            return;
+        }
         if (!paint.color.opaque() || !paint.background.opaque()) {
             for (int x = x0; x <= x1; ++x) {
                 p[x] = blend_over(p[x], period[x & 7]);
             }
             return;
         }
+        periodic_run(p, x0, x1, period);
+    }
+
+    // The pixel at device (x, y); (x, y) must lie in the view.
+    std::uint32_t pixel(int x, int y) const {
+        assert(x >= 0 && y >= 0 && x < view_.width && y < view_.height);
+        return row(y)[x];
+    }
+
+private:
+    // Pixels x0 … x1 of the row p take period[x & 7] (period: the eight colours twice).
+    static void periodic_run(std::uint32_t* p, int x0, int x1, const std::uint32_t* period) {
         if (x1 - x0 < 7) {
             for (int x = x0; x <= x1; ++x) {
                 p[x] = period[x & 7];
@@ -203,15 +241,9 @@ public:
         }
     }
 
-    // The pixel at device (x, y); (x, y) must lie in the view.
-    std::uint32_t pixel(int x, int y) const {
-        assert(x >= 0 && y >= 0 && x < view_.width && y < view_.height);
-        return row(y)[x];
-    }
-
-private:
     PixelView view_;
     DeviceBox clip_;
+    CoverageMask* coverage_ = nullptr;
 };
 
 } // namespace df::raster

@@ -309,7 +309,7 @@ void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
         return;
     }
     assert(canvas.clip() == clip_);
-    if (!paint.patterned && paint.color.opaque()) {
+    if (!paint.patterned && paint.color.opaque() && !canvas.painting_behind()) {
         // The runs are inside the clip box already.
         const std::uint32_t argb = paint.color.argb;
         std::uint32_t* const bottom = canvas.row(0);
@@ -380,7 +380,7 @@ void fill_rect(Canvas& canvas, Point a, Point b, const Paint& paint) {
     if (x_first >= x_end) {
         return;
     }
-    if (!paint.patterned && paint.color.opaque() && y_first < y_end) {
+    if (!paint.patterned && paint.color.opaque() && y_first < y_end && !canvas.painting_behind()) {
         // Rows already clipped: one span store loop a row, walking the memory upwards.
         const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
         std::uint32_t* p = canvas.row(y_first) + x_first;
