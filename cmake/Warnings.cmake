@@ -18,6 +18,12 @@ function(df_set_warnings target)
   )
   # -Wconversion is left off: the rasterizers convert double→int deliberately after clipping,
   # and each such place is an explicit static_cast; the warning would flag every int arithmetic.
+  # Floating point as written: the paths that must agree to the last bit (the bounds walk and
+  # the drawing walk, line art's SSE2 mapping and Transform2D::apply's products and sums) would
+  # be fused into FMAs in some places and not in others by g++'s default -ffp-contract=fast
+  # (clang's "on" within an expression) on a build for a CPU with FMA: with -march=native on
+  # this machine 5 test cases of interpreter_tests failed without it, the golden lines among them.
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   if(DF_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

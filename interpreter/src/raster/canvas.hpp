@@ -134,6 +134,9 @@ public:
         coverage_ = coverage;
     }
     bool painting_behind() const { return coverage_ != nullptr; }
+    // The mask painted behind (nullptr when painting as spans come), for a rasterizer whose
+    // runs are clipped already: mask->cover(y, x0, x1, store) for each run.
+    CoverageMask* coverage() const { return coverage_; }
 
     void plot(int x, int y, Color c) {
         assert(coverage_ == nullptr);

@@ -309,11 +309,20 @@ void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
         return;
     }
     assert(canvas.clip() == clip_);
-    if (!paint.patterned && paint.color.opaque() && !canvas.painting_behind()) {
+    if (!paint.patterned && paint.color.opaque()) {
         // The runs are inside the clip box already.
         const std::uint32_t argb = paint.color.argb;
         std::uint32_t* const bottom = canvas.row(0);
         const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        if (CoverageMask* const mask = canvas.coverage()) {
+            const auto store = [bottom, stride, argb, mask](int y, int x0, int x1) {
+                std::uint32_t* const row = bottom - y * stride;
+                mask->cover(y, x0, x1,
+                            [row, argb](int a, int b) { fill_pixels(row + a, b - a + 1, argb); });
+            };
+            scan(store, RowsWanted::All);
+            return;
+        }
         const auto store = [bottom, stride, argb](int y, int x0, int x1) {
             fill_pixels(bottom - y * stride + x0, x1 - x0 + 1, argb);
         };
@@ -380,13 +389,23 @@ void fill_rect(Canvas& canvas, Point a, Point b, const Paint& paint) {
     if (x_first >= x_end) {
         return;
     }
-    if (!paint.patterned && paint.color.opaque() && y_first < y_end && !canvas.painting_behind()) {
+    if (!paint.patterned && paint.color.opaque() && y_first < y_end) {
         // Rows already clipped: one span store loop a row, walking the memory upwards.
         const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
+        const std::uint32_t argb = paint.color.argb;
+        if (CoverageMask* const mask = canvas.coverage()) {
+            std::uint32_t* row = canvas.row(y_first);
+            for (int y = y_first; y < y_end; ++y, row -= stride) {
+                mask->cover(y, x_first, x_end - 1, [row, argb](int from, int to) {
+                    fill_pixels(row + from, to - from + 1, argb);
+                });
+            }
+            return;
+        }
         std::uint32_t* p = canvas.row(y_first) + x_first;
         const int n = x_end - x_first;
         for (int y = y_first; y < y_end; ++y, p -= stride) {
-            fill_pixels(p, n, paint.color.argb);
+            fill_pixels(p, n, argb);
         }
         return;
     }
