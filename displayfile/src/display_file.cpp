@@ -195,9 +195,20 @@ DisplayFile::DisplayFile(Limits limits) : limits_(limits) {
 }
 
 std::size_t DisplayFile::position_of(std::uint64_t order) const {
-    const auto found = std::lower_bound(order_.begin(), order_.end(), order);
-    assert(found != order_.end() && *found == order);
-    return static_cast<std::size_t>(found - order_.begin());
+    // A binary search whose halving is a select, not a branch: the names an application sets
+    // attributes of come in no order a branch predictor could follow (W6's 1,000 set_transform
+    // calls a frame, ten halvings each, half of them mispredicted in std::lower_bound).
+    const std::uint64_t* const first = order_.data();
+    const std::uint64_t* base = first;
+    std::size_t n = order_.size();
+    assert(n > 0);
+    while (n > 1) {
+        const std::size_t half = n / 2;
+        base = base[half] <= order ? base + half : base;
+        n -= half;
+    }
+    assert(*base == order);
+    return static_cast<std::size_t>(base - first);
 }
 
 // ---- segment operations -----------------------------------------------------------------
