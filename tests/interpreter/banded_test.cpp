@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -518,6 +519,55 @@ TEST_CASE("The one-thread Renderer's banded full frame equals df::render") {
         df::render(file, view, b);
         CHECK(differing(b, whole(file, view)) == 0);
     }
+}
+
+TEST_CASE("A pile of discs, polygons and bars deep enough for the front-to-back rule renders as "
+          "drawn in order, on one thread and two") {
+    // 1,200 opaque fills of 40-120 pixels on 360x240: the frame is covered ~60 times over in
+    // spans of ~60 pixels, far past BandedDraw's default rule, as W3 and W4f are.
+    std::mt19937_64 rng(31);
+    df::DisplayFile file;
+    file.create_segment(1);
+    for (int i = 0; i < 1200; ++i) {
+        file.set_fill(i % 9 == 0 ? df::FillStyle::Hatch : df::FillStyle::Solid,
+                      df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        const Point c{static_cast<double>(rng() % 400) - 20, static_cast<double>(rng() % 280) - 20};
+        const double r = 20 + static_cast<double>(rng() % 40);
+        switch (i % 3) {
+        case 0:
+            file.fill_circle(c, r);
+            break;
+        case 1: {
+            const std::array<Point, 5> p{{{c.x - r, c.y},
+                                          {c.x, c.y + r},
+                                          {c.x + r, c.y - r / 3},
+                                          {c.x - r / 2, c.y - r},
+                                          {c.x + r / 2, c.y + r / 2}}};
+            file.polygon(p);
+            break;
+        }
+        default:
+            file.bar({c.x - r, c.y - r}, {c.x + r, c.y + r / 2});
+            break;
+        }
+    }
+    file.close_segment();
+    df::View view;
+    view.width = 360;
+    view.height = 240;
+    view.background = df::Color{0xFF203040u};
+    const df::Framebuffer expected = whole(file, view);
+    df::pipeline::BandedDraw in_order;
+    in_order.front_to_back_from = std::numeric_limits<double>::infinity();
+    CHECK(differing(banded(file, view, df::pipeline::BandedDraw{}), expected) == 0);
+    CHECK(differing(banded(file, view, in_order), expected) == 0);
+    df::Framebuffer rendered;
+    df::render(file, view, rendered);
+    CHECK(differing(rendered, expected) == 0);
+    df::Renderer two(df::RenderOptions{2, df::Incremental::Off});
+    df::Framebuffer two_threads;
+    two.render(file, view, two_threads);
+    CHECK(differing(two_threads, expected) == 0);
 }
 
 namespace {
