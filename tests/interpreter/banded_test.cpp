@@ -279,6 +279,22 @@ df::DisplayFile fill_heavy_file(std::mt19937_64& rng, int width, int height) {
     return file;
 }
 
+// A frame of 1 … max_width x 1 … max_height pixels on a random background, one in four with a
+// viewport inside it (the clip box then smaller than the bands' rows).
+df::View random_view(std::mt19937_64& rng, int max_width, int max_height) {
+    df::View view;
+    view.width = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_width));
+    view.height = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_height));
+    view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
+    if (rng() % 4 == 0) {
+        const double w = view.width;
+        const double h = view.height;
+        view.viewport = df::Box{w * 0.1, h * 0.2, w * 0.8, h * 0.9};
+        view.window = df::Box{0, 0, w, h};
+    }
+    return view;
+}
+
 // The plain path: every row cleared, then the segments drawn on the whole clip box.
 df::Framebuffer whole(const df::DisplayFile& file, const df::View& view) {
     df::Framebuffer frame(view.width, view.height, view.background);
@@ -320,17 +336,9 @@ TEST_CASE("A picture drawn in bands of recorded geometry equals the picture draw
     std::mt19937_64 rng(seed);
     for (int trial = 0; trial < 300; ++trial) {
         CAPTURE(seed, trial);
-        const int width = 1 + static_cast<int>(rng() % 160);
-        const int height = 1 + static_cast<int>(rng() % 120);
-        df::View view;
-        view.width = width;
-        view.height = height;
-        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
-        if (rng() % 4 == 0) {
-            // A viewport inside the frame: the clip box is smaller than the bands' rows.
-            view.viewport = df::Box{width * 0.1, height * 0.2, width * 0.8, height * 0.9};
-            view.window = df::Box{0, 0, static_cast<double>(width), static_cast<double>(height)};
-        }
+        const df::View view = random_view(rng, 160, 120);
+        const int width = view.width;
+        const int height = view.height;
         const df::DisplayFile file = random_file(rng, width, height);
         const df::Framebuffer expected = whole(file, view);
         for (const int rows : {1, 2, 7, 16, 64, 1000}) {
@@ -359,16 +367,9 @@ TEST_CASE("Opaque fills painted front to back through a coverage mask equal the 
     std::mt19937_64 rng(seed);
     for (int trial = 0; trial < 300; ++trial) {
         CAPTURE(seed, trial);
-        const int width = 1 + static_cast<int>(rng() % 200);
-        const int height = 1 + static_cast<int>(rng() % 120);
-        df::View view;
-        view.width = width;
-        view.height = height;
-        view.background = df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)};
-        if (rng() % 4 == 0) {
-            view.viewport = df::Box{width * 0.1, height * 0.2, width * 0.8, height * 0.9};
-            view.window = df::Box{0, 0, static_cast<double>(width), static_cast<double>(height)};
-        }
+        const df::View view = random_view(rng, 200, 120);
+        const int width = view.width;
+        const int height = view.height;
         const df::DisplayFile file = fill_heavy_file(rng, width, height);
         const df::Framebuffer expected = whole(file, view);
         for (const int rows : {1, 3, 16, 64, 1000}) {
