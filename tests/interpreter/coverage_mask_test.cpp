@@ -124,7 +124,7 @@ TEST_CASE("A canvas painting behind keeps what is in front: the later spans firs
     canvas.span(0, 0, 23, bg); // the clear, behind everything
     canvas.paint_behind(nullptr);
     CHECK(row_text(frame, {{a, 'a'}, {b, 'b'}, {c, 'c'}, {bg, '.'}}) == "cccccaaabbbbbbbbbbbb....");
-    CHECK_FALSE(canvas.painting_behind());
+    CHECK(canvas.coverage() == nullptr);
 }
 
 TEST_CASE("A patterned span painted behind takes the pattern's colours where it shows") {

@@ -267,9 +267,10 @@ private:
     void record(const BandCommand& command, const DeviceBounds& bounds, Work work);
     std::uint32_t keep_points(std::span<const Point> points);
     void flush();
-    // The index in a band's list from which every entry is a command that front_to_back can
-    // paint (see opaque_fill), list.size() when the last is not; lines_after: ThinLines
-    // recorded after the list's last entry (drawn last), which leave nothing to paint so.
+    // The index in a band's list from which every entry is a command that may be painted
+    // front to back (OpaqueFill in banded_sink.cpp), list.size() when the last may not;
+    // lines_after: ThinLines recorded after the list's last entry (drawn last), which leave nothing
+    // to paint so.
     static std::size_t opaque_fills_from(std::span<const std::uint32_t> list,
                                          std::span<const BandCommand> commands, bool lines_after);
     void probe_done();

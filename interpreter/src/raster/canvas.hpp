@@ -133,7 +133,6 @@ public:
                                                          coverage->width() > clip_.x1)));
         coverage_ = coverage;
     }
-    bool painting_behind() const { return coverage_ != nullptr; }
     // The mask painted behind (nullptr when painting as spans come), for a rasterizer whose
     // runs are clipped already: mask->cover(y, x0, x1, store) for each run.
     CoverageMask* coverage() const { return coverage_; }
