@@ -46,6 +46,19 @@ std::vector<Run> mask_cover(CoverageMask& mask, int y, int x0, int x1) {
     return runs;
 }
 
+// A frame one row high on a colour no span uses, and a canvas painting behind through a mask
+// of that row.
+struct RowBehind {
+    Framebuffer frame;
+    Canvas canvas;
+    CoverageMask mask;
+
+    explicit RowBehind(int width) : frame(width, 1, df::Color{0xFF123456u}), canvas(frame.view()) {
+        mask.reset(width, 0, 0);
+        canvas.paint_behind(&mask);
+    }
+};
+
 // Row 0 of a frame as text: the letter of each pixel's colour.
 std::string row_text(const Framebuffer& frame, const std::vector<std::pair<Color, char>>& key) {
     std::string text;
@@ -112,18 +125,16 @@ TEST_CASE("A canvas painting behind keeps what is in front: the later spans firs
     const Color b{0xFF00BB00u};
     const Color c{0xFF0000CCu};
     const Color bg{0xFF000000u};
-    Framebuffer frame(24, 1, df::Color{0xFF123456u});
-    Canvas canvas(frame.view());
-    CoverageMask mask;
-    mask.reset(24, 0, 0);
-    canvas.paint_behind(&mask);
+    RowBehind row(24);
+    Canvas& canvas = row.canvas;
     // Drawn in order these would be: a over 2 … 13, then b over 8 … 19, then c over 0 … 4.
     canvas.span(0, 0, 4, c);
     canvas.span(0, 8, 19, b);
     canvas.span(0, 2, 13, a);
     canvas.span(0, 0, 23, bg); // the clear, behind everything
     canvas.paint_behind(nullptr);
-    CHECK(row_text(frame, {{a, 'a'}, {b, 'b'}, {c, 'c'}, {bg, '.'}}) == "cccccaaabbbbbbbbbbbb....");
+    CHECK(row_text(row.frame, {{a, 'a'}, {b, 'b'}, {c, 'c'}, {bg, '.'}}) ==
+          "cccccaaabbbbbbbbbbbb....");
     CHECK(canvas.coverage() == nullptr);
 }
 
@@ -131,14 +142,11 @@ TEST_CASE("A patterned span painted behind takes the pattern's colours where it 
     const Color ink{0xFFFFFFFFu};
     const Color paper{0xFF000000u};
     const Color front{0xFF00FF00u};
-    Framebuffer frame(16, 1, df::Color{0xFF123456u});
-    Canvas canvas(frame.view());
-    CoverageMask mask;
-    mask.reset(16, 0, 0);
-    canvas.paint_behind(&mask);
+    RowBehind row(16);
+    Canvas& canvas = row.canvas;
     canvas.span(0, 4, 7, front);
     // Every row of the pattern 0b10101010: ink on even columns.
     canvas.span(0, 0, 15, df::raster::Paint::with_pattern(ink, paper, 0xAAAAAAAAAAAAAAAAull));
     canvas.paint_behind(nullptr);
-    CHECK(row_text(frame, {{ink, '#'}, {paper, '.'}, {front, 'f'}}) == "#.#.ffff#.#.#.#.");
+    CHECK(row_text(row.frame, {{ink, '#'}, {paper, '.'}, {front, 'f'}}) == "#.#.ffff#.#.#.#.");
 }

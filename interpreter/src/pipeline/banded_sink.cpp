@@ -435,10 +435,8 @@ void BandedSink::flush() {
             if (clear_behind && frame_.width > 0) {
                 const std::uint32_t argb = background_.argb;
                 for (int y = y1; y >= y0; --y) {
-                    std::uint32_t* const r = frame_.row(frame_.height - 1 - y);
-                    coverage_.cover(y, 0, frame_.width - 1, [r, argb](int from, int to) {
-                        raster::fill_pixels(r + from, to - from + 1, argb);
-                    });
+                    raster::fill_behind(coverage_, frame_.row(frame_.height - 1 - y), y, 0,
+                                        frame_.width - 1, argb);
                 }
             }
         }

@@ -93,6 +93,14 @@ inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
     }
 }
 
+// An opaque span painted behind what is in front: the pixels of x0 … x1 in row y (memory `row`)
+// that the mask leaves uncovered take v, and the mask covers x0 … x1.
+[[gnu::always_inline]] inline void fill_behind(CoverageMask& mask, std::uint32_t* row, int y,
+                                               int x0, int x1, std::uint32_t v) {
+    mask.cover(y, x0, x1,
+               [row, v](int from, int to) { fill_pixels(row + from, to - from + 1, v); });
+}
+
 // What a filled area is painted with: a solid color, or an 8x8 pattern whose set bits take
 // `color` and whose clear bits take `background` (BGI's rule). The pattern is anchored to the
 // top-left of the framebuffer (memory row r uses pattern row r & 7, column x uses bit
@@ -134,7 +142,7 @@ public:
         coverage_ = coverage;
     }
     // The mask painted behind (nullptr when painting as spans come), for a rasterizer whose
-    // runs are clipped already: mask->cover(y, x0, x1, store) for each run.
+    // runs are clipped already: fill_behind(*mask, row, y, x0, x1, v) for each run.
     CoverageMask* coverage() const { return coverage_; }
 
     void plot(int x, int y, Color c) {
@@ -161,9 +169,7 @@ public:
         }
         if (coverage_ != nullptr) [[unlikely]] {
             assert(c.opaque());
-            std::uint32_t* const r = row(y);
-            coverage_->cover(y, x0, x1,
-                             [r, c](int a, int b) { fill_pixels(r + a, b - a + 1, c.argb); });
+            fill_behind(*coverage_, row(y), y, x0, x1, c.argb);
             return;
         }
         std::uint32_t* p = row(y) + x0;

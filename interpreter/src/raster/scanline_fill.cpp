@@ -315,6 +315,9 @@ void ScanlineScanner::fill(Canvas& canvas, const Paint& paint) {
         std::uint32_t* const bottom = canvas.row(0);
         const std::ptrdiff_t stride = canvas.height() >= 2 ? canvas.row(0) - canvas.row(1) : 0;
         if (CoverageMask* const mask = canvas.coverage()) {
+            // fill_behind's store, written out: sharing its instantiation of cover with the
+            // other callers left cover out of line in this loop (W3: 943 M instructions for two
+            // frames against 826 M).
             const auto store = [bottom, stride, argb, mask](int y, int x0, int x1) {
                 std::uint32_t* const row = bottom - y * stride;
                 mask->cover(y, x0, x1,
@@ -396,9 +399,7 @@ void fill_rect(Canvas& canvas, Point a, Point b, const Paint& paint) {
         if (CoverageMask* const mask = canvas.coverage()) {
             std::uint32_t* row = canvas.row(y_first);
             for (int y = y_first; y < y_end; ++y, row -= stride) {
-                mask->cover(y, x_first, x_end - 1, [row, argb](int from, int to) {
-                    fill_pixels(row + from, to - from + 1, argb);
-                });
+                fill_behind(*mask, row, y, x_first, x_end - 1, argb);
             }
             return;
         }
