@@ -125,6 +125,30 @@ struct FillEstimate {
 constexpr std::size_t max_spare_bytes = std::size_t{8} << 20;
 thread_local std::vector<std::vector<band_command::ThinLine>> spare_band_lines;
 
+// The recording's other storage (commands, points, characters, the bands' lists), kept by each
+// thread from one picture to the next in the same way (up to 16 MB). Freed at each picture's end,
+// it was the top of glibc's heap, given back to the kernel and faulted in again by the next
+// picture: ~800 pages a frame of W3, W4o or W4f, each fault slow in a virtual machine (W4o as
+// a process's first picture 1,470 ns a circle against 520 after another picture had grown the
+// heap, on a Zen 5 VM).
+constexpr std::size_t max_spare_recording_bytes = std::size_t{16} << 20;
+struct SpareRecording {
+    std::vector<BandCommand> commands;
+    std::vector<Point> points;
+    std::vector<char> chars;
+    std::vector<std::vector<std::uint32_t>> bands;
+
+    std::size_t bytes() const {
+        std::size_t total = commands.capacity() * sizeof(BandCommand) +
+                            points.capacity() * sizeof(Point) + chars.capacity();
+        for (const std::vector<std::uint32_t>& list : bands) {
+            total += list.capacity() * sizeof(std::uint32_t);
+        }
+        return total;
+    }
+};
+thread_local SpareRecording spare_recording;
+
 // floor(v) for |v| < 2^40.
 std::int64_t floor_to_int(double v) {
     const auto truncated = static_cast<std::int64_t>(v);
@@ -142,6 +166,12 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
     first_row_ = std::max(0, how_.first_row);
     last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
     band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
+    // Each list is empty when put back (flush clears it), every vector here when taken.
+    commands_ = std::move(spare_recording.commands);
+    points_ = std::move(spare_recording.points);
+    chars_ = std::move(spare_recording.chars);
+    bands_ = std::move(spare_recording.bands);
+    spare_recording = {};
     bands_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
@@ -194,6 +224,17 @@ void BandedSink::start_thin_lines() {
 }
 
 BandedSink::~BandedSink() {
+    for (std::vector<std::uint32_t>& list : bands_) {
+        list.clear(); // a picture given up before its flush (an exception) leaves entries
+    }
+    commands_.clear();
+    points_.clear();
+    chars_.clear();
+    SpareRecording kept{std::move(commands_), std::move(points_), std::move(chars_),
+                        std::move(bands_)};
+    if (kept.bytes() <= max_spare_recording_bytes && kept.bytes() > spare_recording.bytes()) {
+        spare_recording = std::move(kept);
+    }
     std::size_t bytes = 0;
     for (const std::vector<band_command::ThinLine>& lines : spare_band_lines) {
         bytes += lines.size() * sizeof(band_command::ThinLine);
