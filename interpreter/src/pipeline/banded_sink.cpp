@@ -353,7 +353,6 @@ void BandedSink::record(const BandCommand& command, const DeviceBounds& bounds, 
         const double w = bounds.x1 - bounds.x0 + 1.0;
         const double h = bounds.y1 - bounds.y0 + 1.0;
         probe_work_ += work == Work::Fill        ? w * h * 0.5
-                       : work == Work::Outline   ? w + h
                        : work == Work::ShortLine ? how_.work_threshold
                                                  : 0.0;
         if (++probed_ == how_.probe) {
@@ -617,7 +616,7 @@ void BandedSink::conic(const DeviceConic& c, ConicPart part, const AreaStyle& st
         return;
     }
     record(band_command::Conic{c, part, filled, style, line}, b,
-           filled == Filled::Yes && style.paint ? Work::Fill : Work::Outline);
+           filled == Filled::Yes && style.paint ? Work::Fill : Work::Line);
 }
 
 void BandedSink::dot(Point p, Color color) {

@@ -180,13 +180,15 @@ private:
         return bounds.bounds();
     }
     // What the probe counts of a command's pixels, from its box (w x h): a fill about half of
-    // the box, a conic outline w + h; other lines, text and markers nothing, since they gain
-    // nothing from the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows: their rows are
-    // scattered or few, and each band a line crosses clips it again).
+    // the box; lines, conic outlines, text and markers nothing, since they gain nothing from
+    // the bands (W1 1.18x and W6 1.62x slower in bands of 64 rows: their rows are scattered or
+    // few, and each band a line crosses clips it again; W4o's circles, 80 % of them cut by a
+    // band edge, 2,025 instructions a circle drawn whole against 4,081 in bands, 1.48x faster
+    // whole on a Zen 5, whose L3 takes the frame's scattered stores well).
     // A short line (ShortLine: a thin opaque line in the clip box of at most short_line_steps
     // steps) counts as work_threshold pixels: W2's lines gain from the bands once they are
     // recorded as ThinLines (their stores hit L2 instead of a slow L3), W1's long ones do not.
-    enum class Work : std::uint8_t { Line, ShortLine, Outline, Fill };
+    enum class Work : std::uint8_t { Line, ShortLine, Fill };
     static constexpr std::int64_t short_line_steps = 32;
 
     // Whether a and b name pixels of the clip box (false for NaN; inside a box of non-negative
