@@ -2,6 +2,7 @@
 // pattern phase) of the plain reference path on random inputs from fixed seeds.
 #include "pipeline/device_space.hpp"
 #include "pipeline/draw.hpp"
+#include "raster/canvas.hpp"
 #include "raster/conic.hpp"
 #include "raster/line.hpp"
 #include "raster/scanline_fill.hpp"
@@ -1269,6 +1270,37 @@ TEST_CASE("prepare_lines sets up every line as prepare_line does") {
             CAPTURE(seed, i, k, x[k], y[k], x[k + 1], y[k + 1]);
             REQUIRE(walk[k] == a.walk);
             REQUIRE(form[k] == a.form);
+        }
+    }
+}
+
+TEST_CASE("Span fills store exactly their pixels, in 16- or 32-byte stores, at any length and "
+          "alignment") {
+    // Both store widths where the CPU has AVX2 (fill_pixels chooses the wide one from
+    // wide_span_pixels on), against one store a pixel; guard pixels on both sides.
+    constexpr int guard = 40;
+    for (int offset = 0; offset < 8; ++offset) {
+        for (int n = 0; n <= 300; ++n) {
+            std::vector<std::uint32_t> buffer(static_cast<std::size_t>(n + 2 * guard + 8),
+                                              0xDEADBEEFu);
+            std::vector<std::uint32_t> expected = buffer;
+            std::uint32_t* const p = buffer.data() + guard + offset;
+            for (int i = 0; i < n; ++i) {
+                expected[static_cast<std::size_t>(guard + offset + i)] = 0xFF123456u;
+            }
+            df::raster::fill_pixels(p, n, 0xFF123456u);
+            INFO("n " << n << ", offset " << offset);
+            REQUIRE(buffer == expected);
+            std::fill(buffer.begin(), buffer.end(), 0xDEADBEEFu);
+            df::raster::fill_pixels_narrow(p, n, 0xFF123456u);
+            REQUIRE(buffer == expected);
+#if DF_WIDE_SPAN_STORES
+            if (df::raster::wide_span_stores && n >= 8) {
+                std::fill(buffer.begin(), buffer.end(), 0xDEADBEEFu);
+                df::raster::fill_pixels_wide(p, n, 0xFF123456u);
+                REQUIRE(buffer == expected);
+            }
+#endif
         }
     }
 }

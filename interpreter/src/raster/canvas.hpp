@@ -54,11 +54,22 @@ constexpr std::uint32_t blend_over(std::uint32_t dst, std::uint32_t src) {
     return (out_a << 24) | channel(16) | channel(8) | channel(0);
 }
 
-// n >= 0 copies of v from p on. Written as groups of adjacent stores because g++ -O2 (the
-// "very cheap" vectoriser) leaves a loop with a run-time count scalar, std::fill_n included,
-// while it merges adjacent stores of one value into vector stores. The last group overlaps
-// the one before instead of finishing with a scalar loop.
-inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DF_WIDE_SPAN_STORES 1
+// Whether this CPU has AVX2 (found once, at start-up): spans of at least wide_span_pixels are
+// then stored 32 bytes at a time by fill_pixels_wide (span_fill_wide.cpp), the rest of the
+// build being for any x86-64 (SSE2, 16-byte stores).
+extern const bool wide_span_stores;
+constexpr int wide_span_pixels = 64;
+// n >= 8 copies of v from p on, in 32-byte stores; only where wide_span_stores.
+void fill_pixels_wide(std::uint32_t* p, int n, std::uint32_t v);
+#endif
+
+// n >= 0 copies of v from p on, in 16-byte stores. Written as groups of adjacent stores
+// because g++ -O2 (the "very cheap" vectoriser) leaves a loop with a run-time count scalar,
+// std::fill_n included, while it merges adjacent stores of one value into vector stores. The
+// last group overlaps the one before instead of finishing with a scalar loop.
+inline void fill_pixels_narrow(std::uint32_t* p, int n, std::uint32_t v) {
     const auto store8 = [v](std::uint32_t* q) {
         q[0] = v;
         q[1] = v;
@@ -93,12 +104,25 @@ inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
     }
 }
 
+// n >= 0 copies of v from p on: long spans in 32-byte stores where the CPU has them.
+inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
+#if DF_WIDE_SPAN_STORES
+    if (n >= wide_span_pixels && wide_span_stores) {
+        fill_pixels_wide(p, n, v);
+        return;
+    }
+#endif
+    fill_pixels_narrow(p, n, v);
+}
+
 // An opaque span painted behind what is in front: the pixels of x0 … x1 in row y (memory `row`)
 // that the mask leaves uncovered take v, and the mask covers x0 … x1.
 [[gnu::always_inline]] inline void fill_behind(CoverageMask& mask, std::uint32_t* row, int y,
                                                int x0, int x1, std::uint32_t v) {
+    // In 16-byte stores: the test for wide ones left cover out of line in Canvas::span (W4f
+    // 305 M -> 348 M instructions), and inlining it always put W3's scan line at 948 M, not 826 M.
     mask.cover(y, x0, x1,
-               [row, v](int from, int to) { fill_pixels(row + from, to - from + 1, v); });
+               [row, v](int from, int to) { fill_pixels_narrow(row + from, to - from + 1, v); });
 }
 
 // What a filled area is painted with: a solid color, or an 8x8 pattern whose set bits take

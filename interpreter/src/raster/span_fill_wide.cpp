@@ -1,0 +1,39 @@
+// Opaque spans in 32-byte stores where the CPU has AVX2, chosen at run time so that one build
+// runs on any x86-64. Store throughput into a band held in L2, rows of 101 pixels at random
+// places in a 1920 x 96 band, on the Zen 5 of the ninth session: 13-16 Gpix/s in 16-byte
+// stores, 16-18 in 32-byte ones (64-byte AVX-512 stores gained nothing more).
+#include "raster/canvas.hpp"
+
+#if DF_WIDE_SPAN_STORES
+#include <immintrin.h>
+
+namespace df::raster {
+
+const bool wide_span_stores = [] {
+    __builtin_cpu_init(); // may run before the library's own initialisers
+    return __builtin_cpu_supports("avx2") != 0;
+}();
+
+__attribute__((target("avx2"))) void fill_pixels_wide(std::uint32_t* p, int n, std::uint32_t v) {
+    assert(n >= 8);
+    // An unaligned store at each end and aligned ones between (overlapping the ends): a
+    // 32-byte store across a cache line costs two, and at a random pixel nearly half would.
+    const __m256i value = _mm256_set1_epi32(static_cast<int>(v));
+    std::uint32_t* const end = p + n;
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), value);
+    auto* q = reinterpret_cast<__m256i*>((reinterpret_cast<std::uintptr_t>(p) + 32) &
+                                         ~std::uintptr_t{31});
+    auto* const last = reinterpret_cast<__m256i*>(end - 8);
+    // Each store below starts before `last`, so ends before `end`; they reach `last`.
+    for (; q + 1 < last; q += 2) {
+        _mm256_store_si256(q, value);
+        _mm256_store_si256(q + 1, value);
+    }
+    if (q < last) {
+        _mm256_store_si256(q, value);
+    }
+    _mm256_storeu_si256(last, value);
+}
+
+} // namespace df::raster
+#endif
