@@ -14,25 +14,34 @@ const bool wide_span_stores = [] {
     return __builtin_cpu_supports("avx2") != 0;
 }();
 
+namespace {
+
+// Eight pixels from q on (any alignment: on an aligned address as fast as an aligned store).
+__attribute__((target("avx2"), always_inline)) inline void store8(std::uint32_t* q,
+                                                                  __m256i value) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i_u*>(q), value);
+}
+
+} // namespace
+
 __attribute__((target("avx2"))) void fill_pixels_wide(std::uint32_t* p, int n, std::uint32_t v) {
     assert(n >= 8);
     // An unaligned store at each end and aligned ones between (overlapping the ends): a
     // 32-byte store across a cache line costs two, and at a random pixel nearly half would.
     const __m256i value = _mm256_set1_epi32(static_cast<int>(v));
-    std::uint32_t* const end = p + n;
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), value);
-    auto* q = reinterpret_cast<__m256i*>((reinterpret_cast<std::uintptr_t>(p) + 32) &
-                                         ~std::uintptr_t{31});
-    auto* const last = reinterpret_cast<__m256i*>(end - 8);
-    // Each store below starts before `last`, so ends before `end`; they reach `last`.
-    for (; q + 1 < last; q += 2) {
-        _mm256_store_si256(q, value);
-        _mm256_store_si256(q + 1, value);
+    std::uint32_t* const last = p + n - 8; // where the last store starts
+    auto* q = reinterpret_cast<std::uint32_t*>((reinterpret_cast<std::uintptr_t>(p) + 32) &
+                                               ~std::uintptr_t{31});
+    store8(p, value);
+    // Each store below starts before `last`, so ends before the span's end; they reach `last`.
+    for (; q + 8 < last; q += 16) {
+        store8(q, value);
+        store8(q + 8, value);
     }
     if (q < last) {
-        _mm256_store_si256(q, value);
+        store8(q, value);
     }
-    _mm256_storeu_si256(last, value);
+    store8(last, value);
 }
 
 } // namespace df::raster
