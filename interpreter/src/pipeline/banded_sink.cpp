@@ -128,9 +128,9 @@ thread_local std::vector<std::vector<band_command::ThinLine>> spare_band_lines;
 // The recording's other storage (commands, points, characters, the bands' lists), kept by each
 // thread from one picture to the next in the same way (up to 16 MB). Freed at each picture's end,
 // it was the top of glibc's heap, given back to the kernel and faulted in again by the next
-// picture: ~800 pages a frame of W3, W4o or W4f, each fault slow in a virtual machine (W4o as
-// a process's first picture 1,470 ns a circle against 520 after another picture had grown the
-// heap, on a Zen 5 VM).
+// picture: ~800 pages a frame of W3, W4o or W4f, each fault slow in a virtual machine (W4o in
+// bands as a process's first picture 1,450-1,535 ns a circle against 443-524 after another
+// picture had grown the heap, on a Zen 5 VM).
 constexpr std::size_t max_spare_recording_bytes = std::size_t{16} << 20;
 struct SpareRecording {
     std::vector<BandCommand> commands;
