@@ -17,8 +17,7 @@ const bool wide_span_stores = [] {
 namespace {
 
 // Eight pixels from q on (any alignment: on an aligned address as fast as an aligned store).
-__attribute__((target("avx2"), always_inline)) inline void store8(std::uint32_t* q,
-                                                                  __m256i value) {
+__attribute__((target("avx2"), always_inline)) inline void store8(std::uint32_t* q, __m256i value) {
     _mm256_storeu_si256(reinterpret_cast<__m256i_u*>(q), value);
 }
 
