@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace df::pipeline {
 
@@ -119,35 +120,36 @@ struct FillEstimate {
     }
 };
 
-// The bands' ThinLine storage, kept by each thread from one picture to the next (up to 8 MB), so
-// that a picture of many lines does not allocate, zero and copy it (and fault its pages) anew:
-// 27 instructions a W2 line.
-constexpr std::size_t max_spare_bytes = std::size_t{8} << 20;
-thread_local std::vector<std::vector<band_command::ThinLine>> spare_band_lines;
-
-// The recording's other storage (commands, points, characters, the bands' lists), kept by each
-// thread from one picture to the next in the same way (up to 16 MB). Freed at each picture's end,
-// it was the top of glibc's heap, given back to the kernel and faulted in again by the next
-// picture: ~800 pages a frame of W3, W4o or W4f, each fault slow in a virtual machine (W4o in
-// bands as a process's first picture 1,450-1,535 ns a circle against 443-524 after another
-// picture had grown the heap, on a Zen 5 VM).
+// What a BandedSink leaves to the next picture on its thread, so that the next does not
+// allocate, zero and copy its storage again and fault its pages in anew:
+// - the bands' ThinLine vectors, one by one (up to 8 MB): 27 instructions a W2 line;
+// - the recording (commands, points, characters, the bands' lists; up to 16 MB). Freed at each
+//   picture's end, it was the top of glibc's heap, given back to the kernel and faulted in again
+//   by the next picture: ~800 pages a frame of W3, W4o or W4f, each fault slow in a virtual
+//   machine (W4o in bands as a process's first picture 1,450-1,535 ns a circle against 443-524
+//   after another picture had grown the heap, on a Zen 5 VM).
+constexpr std::size_t max_spare_line_bytes = std::size_t{8} << 20;
 constexpr std::size_t max_spare_recording_bytes = std::size_t{16} << 20;
-struct SpareRecording {
+struct Spare {
+    std::vector<std::vector<band_command::ThinLine>> lines;
+
     std::vector<BandCommand> commands;
     std::vector<Point> points;
     std::vector<char> chars;
     std::vector<std::vector<std::uint32_t>> bands;
-
-    std::size_t bytes() const {
-        std::size_t total = commands.capacity() * sizeof(BandCommand) +
-                            points.capacity() * sizeof(Point) + chars.capacity();
-        for (const std::vector<std::uint32_t>& list : bands) {
-            total += list.capacity() * sizeof(std::uint32_t);
-        }
-        return total;
-    }
 };
-thread_local SpareRecording spare_recording;
+thread_local Spare spare;
+
+std::size_t recording_bytes(const std::vector<BandCommand>& commands,
+                            const std::vector<Point>& points, const std::vector<char>& chars,
+                            const std::vector<std::vector<std::uint32_t>>& bands) {
+    std::size_t total = commands.capacity() * sizeof(BandCommand) +
+                        points.capacity() * sizeof(Point) + chars.capacity();
+    for (const std::vector<std::uint32_t>& list : bands) {
+        total += list.capacity() * sizeof(std::uint32_t);
+    }
+    return total;
+}
 
 // floor(v) for |v| < 2^40.
 std::int64_t floor_to_int(double v) {
@@ -167,11 +169,10 @@ BandedSink::BandedSink(PixelView frame, const raster::DeviceBox& clip,
     last_row_ = how_.last_row < 0 ? frame.height - 1 : std::min(how_.last_row, frame.height - 1);
     band_count_ = last_row_ < first_row_ ? 0 : (last_row_ - first_row_) / how_.band_rows + 1;
     // Each list is empty when put back (flush clears it), every vector here when taken.
-    commands_ = std::move(spare_recording.commands);
-    points_ = std::move(spare_recording.points);
-    chars_ = std::move(spare_recording.chars);
-    bands_ = std::move(spare_recording.bands);
-    spare_recording = {};
+    commands_ = std::exchange(spare.commands, {});
+    points_ = std::exchange(spare.points, {});
+    chars_ = std::exchange(spare.chars, {});
+    bands_ = std::exchange(spare.bands, {});
     bands_.resize(static_cast<std::size_t>(band_count_));
     if (how_.banding == Banding::Auto && band_count_ <= 1) {
         flush(); // the clear: one band is the whole frame
@@ -208,11 +209,11 @@ void BandedSink::start_thin_lines() {
     }
     band_lines_.resize(bands);
     for (std::vector<band_command::ThinLine>& lines : band_lines_) {
-        if (spare_band_lines.empty()) {
+        if (spare.lines.empty()) {
             break;
         }
-        lines = std::move(spare_band_lines.back());
-        spare_band_lines.pop_back();
+        lines = std::move(spare.lines.back());
+        spare.lines.pop_back();
     }
     bins_.resize(bands);
     for (std::size_t b = 0; b < bands; ++b) {
@@ -230,19 +231,23 @@ BandedSink::~BandedSink() {
     commands_.clear();
     points_.clear();
     chars_.clear();
-    SpareRecording kept{std::move(commands_), std::move(points_), std::move(chars_),
-                        std::move(bands_)};
-    if (kept.bytes() <= max_spare_recording_bytes && kept.bytes() > spare_recording.bytes()) {
-        spare_recording = std::move(kept);
+    // A sink inside another's picture has put its recording back first: the larger stays.
+    const std::size_t bytes = recording_bytes(commands_, points_, chars_, bands_);
+    if (bytes <= max_spare_recording_bytes &&
+        bytes > recording_bytes(spare.commands, spare.points, spare.chars, spare.bands)) {
+        spare.commands = std::move(commands_);
+        spare.points = std::move(points_);
+        spare.chars = std::move(chars_);
+        spare.bands = std::move(bands_);
     }
-    std::size_t bytes = 0;
-    for (const std::vector<band_command::ThinLine>& lines : spare_band_lines) {
-        bytes += lines.size() * sizeof(band_command::ThinLine);
+    std::size_t line_bytes = 0;
+    for (const std::vector<band_command::ThinLine>& lines : spare.lines) {
+        line_bytes += lines.size() * sizeof(band_command::ThinLine);
     }
     for (std::vector<band_command::ThinLine>& lines : band_lines_) {
-        bytes += lines.size() * sizeof(band_command::ThinLine);
-        if (!lines.empty() && bytes <= max_spare_bytes) {
-            spare_band_lines.push_back(std::move(lines));
+        line_bytes += lines.size() * sizeof(band_command::ThinLine);
+        if (!lines.empty() && line_bytes <= max_spare_line_bytes) {
+            spare.lines.push_back(std::move(lines));
         }
     }
 }
