@@ -478,6 +478,63 @@ TEST_CASE("Many small segments cut among several threads give the single-threade
     }
 }
 
+TEST_CASE("Bands whose edges follow the threads' times draw every frame of an animation as one "
+          "thread does") {
+    // The cut between the bands moves with the time each band took (band_balance.hpp), which
+    // differs from frame to frame; wherever the edges fall, the picture is the single-threaded
+    // one. Most of the work in the lower third of the frame, so that the edges sit off centre
+    // and move through crowded rows; every star turns each frame (a full redraw).
+    const std::uint64_t seed = 20261214;
+    std::mt19937_64 rng(seed);
+    const int width = 300;
+    const int height = 150;
+    df::DisplayFile file;
+    const int segments = 240;
+    std::vector<Point> places;
+    for (int s = 1; s <= segments; ++s) {
+        file.create_segment(s);
+        file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+        std::vector<Point> star;
+        const double r = 4 + static_cast<double>(rng() % 14);
+        for (int k = 0; k <= 10; ++k) {
+            const double a = 2 * 3.14159265358979 * (k % 10) / 10;
+            const double radius = k % 2 ? r : r / 2;
+            star.push_back({radius * std::cos(a), radius * std::sin(a)});
+        }
+        if (s % 9 == 0) {
+            file.set_fill(df::FillStyle::Solid,
+                          df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
+            file.polygon(std::span<const Point>(star).first(10));
+        } else {
+            file.polyline(star);
+        }
+        file.close_segment();
+        const double x = static_cast<double>(rng() % static_cast<unsigned>(width));
+        const double y = s % 4 == 0
+                             ? static_cast<double>(rng() % static_cast<unsigned>(height))
+                             : static_cast<double>(rng() % static_cast<unsigned>(height / 3));
+        places.push_back({x, y});
+    }
+    const df::View view = view_of(width, height);
+    for (const unsigned threads : {2u, 3u}) {
+        df::Renderer renderer(df::RenderOptions{threads, df::Incremental::Off});
+        df::Framebuffer actual;
+        df::Framebuffer expected;
+        for (int frame = 0; frame < 40; ++frame) {
+            for (int s = 1; s <= segments; ++s) {
+                const Point at = places[static_cast<std::size_t>(s - 1)];
+                file.set_transform(s, df::Transform2D::translate(at.x, at.y) *
+                                          df::Transform2D::rotate(7.0 * frame + s));
+            }
+            renderer.render(file, view, actual);
+            df::render(file, view, expected);
+            CAPTURE(seed, threads, frame);
+            REQUIRE(renderer.last_stats().threads == threads);
+            REQUIRE(actual == expected);
+        }
+    }
+}
+
 TEST_CASE("A crowded scene with a few segments moving per frame equals a full redraw each frame") {
     // W7 in small: closed jagged polylines over each other, a few rotating per frame (some the
     // same as the frame before, so that this frame's damage overlaps the back buffer's

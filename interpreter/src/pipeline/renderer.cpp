@@ -2,6 +2,7 @@
 // damaged rectangles. Both rely on draw_segments giving the same pixels inside any clip box,
 // so they equal df::render exactly; a picture with a flood or boundary fill (which depends on
 // the whole picture) is always drawn whole on one thread.
+#include "pipeline/band_balance.hpp"
 #include "pipeline/bounds_sink.hpp"
 #include "pipeline/content_bounds.hpp"
 #include "pipeline/device_space.hpp"
@@ -747,6 +748,11 @@ struct Renderer::Impl {
         band_orders.resize(bands);
         band_work.resize(bands);
         band_whole.assign(bands, 0);
+        if (band_share.size() != bands) {
+            band_share.assign(bands, 1.0 / bands);
+        }
+        band_seconds.assign(bands, 0.0);
+        band_target.resize(bands);
         meeting.reset(bands);
         std::atomic<std::size_t> walks{0};
         pool.run_on_each([&](unsigned band) {
@@ -783,13 +789,20 @@ struct Renderer::Impl {
             rows.first_row = y0;
             rows.last_row = y1;
             if (y0 <= y1) {
+                const auto started = std::chrono::steady_clock::now();
                 pipeline::draw_segments_banded(file, view.background, space, mine, target,
                                                DeviceBox{0, y0, target.width - 1, y1}, rows);
+                band_seconds[band] =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+                        .count();
             }
             walks += mine.size();
         });
         const bool whole =
             std::any_of(band_whole.begin(), band_whole.end(), [](char w) { return w != 0; });
+        if (!whole) {
+            pipeline::rebalance_bands(band_share, band_seconds, band_target);
+        }
         stats.threads = whole ? 1 : bands;
         stats.full = true;
         stats.from_journal = false;
@@ -809,6 +822,11 @@ struct Renderer::Impl {
     // differences (bin k's work is the sum of entries 0 … k), and its total in the last entry.
     std::vector<std::vector<double>> band_work;
     std::vector<char> band_whole; // per band's thread: whether its share holds a raster operation
+    // Per band, its share of the estimated work (band_balance.hpp), the seconds its drawing
+    // took in the last frame (0: not drawn), and rebalance_bands' scratch space.
+    std::vector<double> band_share;
+    std::vector<double> band_seconds;
+    std::vector<double> band_target;
     Meeting meeting;
     static constexpr int bin_rows = 8;
 
@@ -840,10 +858,11 @@ struct Renderer::Impl {
         work.back() = total;
     }
 
-    // Cuts the rows into `bands` bands of about equal estimated work (band_work of every band's
-    // thread), so that few bands (each band edge costs a second walk of the segments across it
-    // and clipped lines) still keep the threads equally busy; on top of the segments' work, a
-    // floor for clearing the rows.
+    // Cuts the rows into `bands` bands of estimated work (band_work of every band's thread) in
+    // proportion to band_share (band_balance.hpp: even at first, then as the bands' times say),
+    // so that few bands (each band edge costs a second walk of the segments across it and
+    // clipped lines) still keep the threads equally busy; on top of the segments' work, a floor
+    // for clearing the rows.
     void cut_bands(int height, unsigned bands) {
         band_edges.assign(bands + 1, height);
         band_edges[0] = 0;
@@ -874,16 +893,18 @@ struct Renderer::Impl {
         double sum = 0.0;
         density = 0.0;
         unsigned b = 1;
+        double reach = running * band_share[0]; // the work below band edge b
         for (int k = 0; k < bins && b < bands; ++k) {
             const double here = bin_work(k, density);
             sum += here;
-            while (b < bands && sum >= running * b / bands) {
+            while (b < bands && sum >= reach) {
                 // Within the bin, where its work (taken as even) reaches the share: a band edge
                 // at the bin's end would give the band below it up to a bin too much (W6: the
                 // lower band's thread 6.01 M instructions, the upper's 5.88 M).
-                const double part = std::clamp(1.0 - (sum - running * b / bands) / here, 0.0, 1.0);
-                band_edges[b++] =
+                const double part = std::clamp(1.0 - (sum - reach) / here, 0.0, 1.0);
+                band_edges[b] =
                     std::min(height, k * bin_rows + static_cast<int>(std::lround(part * bin_rows)));
+                reach += running * band_share[b++];
             }
         }
     }
