@@ -1274,6 +1274,46 @@ TEST_CASE("prepare_lines sets up every line as prepare_line does") {
     }
 }
 
+TEST_CASE("Block fills store exactly their rectangle, rows up or down, at any width and "
+          "alignment") {
+    // fill_block (a rectangle's rows in one call, 32-byte stores from wide_span_pixels on where
+    // the CPU has AVX2) against one store a pixel, in a buffer whose rows are `pitch` pixels
+    // apart (not a multiple of 8: each row has its own alignment), with guard pixels all round.
+    constexpr int pitch = 333;
+    constexpr int height = 9;
+    for (const int rows : {0, 1, 2, 7}) {
+        for (const bool upwards : {false, true}) {
+            for (int x = 0; x < 8; ++x) {
+                for (int n = 0; n <= 300; n += n < 80 ? 1 : 13) {
+                    std::vector<std::uint32_t> buffer(static_cast<std::size_t>(pitch * height),
+                                                      0xDEADBEEFu);
+                    std::vector<std::uint32_t> expected = buffer;
+                    // Rows 1 … rows, downwards in memory; or the same rows from the last up.
+                    const int first_row = upwards ? rows : 1;
+                    const std::ptrdiff_t step = upwards ? -pitch : pitch;
+                    for (int r = 1; r <= rows; ++r) {
+                        for (int i = 0; i < n; ++i) {
+                            expected[static_cast<std::size_t>(r * pitch + 16 + x + i)] =
+                                0xFF654321u;
+                        }
+                    }
+                    std::uint32_t* const p = buffer.data() + first_row * pitch + 16 + x;
+                    df::raster::fill_block(p, step, rows, n, 0xFF654321u);
+                    INFO("rows " << rows << ", upwards " << upwards << ", x " << x << ", n " << n);
+                    REQUIRE(buffer == expected);
+#if DF_WIDE_SPAN_STORES
+                    if (df::raster::wide_span_stores && n >= 8) {
+                        std::fill(buffer.begin(), buffer.end(), 0xDEADBEEFu);
+                        df::raster::fill_block_wide(p, step, rows, n, 0xFF654321u);
+                        REQUIRE(buffer == expected);
+                    }
+#endif
+                }
+            }
+        }
+    }
+}
+
 TEST_CASE("Span fills store exactly their pixels, in 16- or 32-byte stores, at any length and "
           "alignment") {
     // Both store widths where the CPU has AVX2 (fill_pixels chooses the wide one from

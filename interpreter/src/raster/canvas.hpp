@@ -63,6 +63,9 @@ extern const bool wide_span_stores;
 constexpr int wide_span_pixels = 64;
 // n >= 8 copies of v from p on, in 32-byte stores; only where wide_span_stores.
 void fill_pixels_wide(std::uint32_t* p, int n, std::uint32_t v);
+// fill_pixels_wide on `rows` >= 0 rows, the first from p on, each `step` pixels from the one
+// before.
+void fill_block_wide(std::uint32_t* p, std::ptrdiff_t step, int rows, int n, std::uint32_t v);
 #endif
 
 // n >= 0 copies of v from p on, in 16-byte stores. Written as groups of adjacent stores
@@ -113,6 +116,20 @@ inline void fill_pixels(std::uint32_t* p, int n, std::uint32_t v) {
     }
 #endif
     fill_pixels_narrow(p, n, v);
+}
+
+// fill_pixels(p, n, v) on `rows` >= 0 rows, the first from p on, each `step` pixels (a memory
+// stride, maybe negative) from the one before: one call for a rectangle, whose rows are alike.
+inline void fill_block(std::uint32_t* p, std::ptrdiff_t step, int rows, int n, std::uint32_t v) {
+#if DF_WIDE_SPAN_STORES
+    if (n >= wide_span_pixels && wide_span_stores) {
+        fill_block_wide(p, step, rows, n, v);
+        return;
+    }
+#endif
+    for (int r = 0; r < rows; ++r, p += step) {
+        fill_pixels_narrow(p, n, v);
+    }
 }
 
 // An opaque span painted behind what is in front: the pixels of x0 … x1 in row y (memory `row`)

@@ -403,11 +403,7 @@ void fill_rect(Canvas& canvas, Point a, Point b, const Paint& paint) {
             }
             return;
         }
-        std::uint32_t* p = canvas.row(y_first) + x_first;
-        const int n = x_end - x_first;
-        for (int y = y_first; y < y_end; ++y, p -= stride) {
-            fill_pixels(p, n, argb);
-        }
+        fill_block(canvas.row(y_first) + x_first, -stride, y_end - y_first, x_end - x_first, argb);
         return;
     }
     for (int y = y_first; y < y_end; ++y) {
