@@ -20,6 +20,18 @@ using df::Point;
 
 namespace {
 
+// A closed star around centre: `corners` points alternately at the inner and the outer radius,
+// the first repeated at the end.
+std::vector<Point> star_outline(Point centre, double outer, double inner, int corners) {
+    std::vector<Point> outline;
+    for (int k = 0; k <= corners; ++k) {
+        const double r = k % 2 ? outer : inner;
+        const double a = 2 * 3.14159265358979 * (k % corners) / corners;
+        outline.push_back({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
+    }
+    return outline;
+}
+
 // A random segment's contents: a few primitives of every family, some translucent.
 void random_contents(df::DisplayFile& file, std::mt19937_64& rng, int width, int height) {
     auto x = [&] {
@@ -438,13 +450,8 @@ TEST_CASE("Many small segments cut among several threads give the single-threade
         for (int s = 1; s <= segments; ++s) {
             file.create_segment(s);
             file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
-            std::vector<Point> star;
             const double r = 3 + static_cast<double>(rng() % 12);
-            for (int k = 0; k <= 12; ++k) {
-                const double a = 2 * 3.14159265358979 * (k % 12) / 12;
-                const double radius = k % 2 ? r : r / 2;
-                star.push_back({radius * std::cos(a), radius * std::sin(a)});
-            }
+            const std::vector<Point> star = star_outline({0, 0}, r, r / 2, 12);
             if (s % 7 == 0) {
                 file.set_fill(
                     df::FillStyle::Solid,
@@ -494,13 +501,8 @@ TEST_CASE("Bands whose edges follow the threads' times draw every frame of an an
     for (int s = 1; s <= segments; ++s) {
         file.create_segment(s);
         file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
-        std::vector<Point> star;
         const double r = 4 + static_cast<double>(rng() % 14);
-        for (int k = 0; k <= 10; ++k) {
-            const double a = 2 * 3.14159265358979 * (k % 10) / 10;
-            const double radius = k % 2 ? r : r / 2;
-            star.push_back({radius * std::cos(a), radius * std::sin(a)});
-        }
+        const std::vector<Point> star = star_outline({0, 0}, r, r / 2, 10);
         if (s % 9 == 0) {
             file.set_fill(df::FillStyle::Solid,
                           df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
@@ -548,14 +550,8 @@ TEST_CASE("A crowded scene with a few segments moving per frame equals a full re
         file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
         const Point c{static_cast<double>(rng() % 220) - 10, static_cast<double>(rng() % 170) - 10};
         centres.push_back(c);
-        std::vector<Point> outline;
         const double radius = 6 + static_cast<double>(rng() % 20);
-        for (int k = 0; k <= 12; ++k) {
-            const double r = k % 2 ? radius : radius / 2;
-            const double a = 2 * 3.14159265358979 * (k % 12) / 12;
-            outline.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
-        }
-        file.polyline(outline);
+        file.polyline(star_outline(c, radius, radius / 2, 12));
         file.close_segment();
     }
     const df::View view = view_of(200, 150);
@@ -633,14 +629,8 @@ TEST_CASE("Damaged rectangles drawn on two threads equal a full redraw") {
         file.set_color(df::Color{0xFF000000u | static_cast<std::uint32_t>(rng() & 0xFFFFFF)});
         const Point c{static_cast<double>(rng() % 640), static_cast<double>(rng() % 480)};
         centres.push_back(c);
-        std::vector<Point> outline;
         const double radius = 40 + static_cast<double>(rng() % 60);
-        for (int k = 0; k <= 30; ++k) {
-            const double r = k % 2 ? radius : radius / 3;
-            const double a = 2 * 3.14159265358979 * (k % 30) / 30;
-            outline.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
-        }
-        file.polyline(outline);
+        file.polyline(star_outline(c, radius, radius / 3, 30));
         if (s % 5 == 0) {
             file.set_fill(df::FillStyle::Solid, df::colors::cyan);
             file.fill_circle(c, 8); // not line art: walked
