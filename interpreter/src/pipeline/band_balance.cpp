@@ -29,19 +29,21 @@ void rebalance_bands(std::span<double> shares, std::span<const double> seconds,
     // The target: those shares, with every band raised to the least share and the rest of the
     // work split among the others in proportion to their speeds (a band raised may push
     // another below the least: at most `bands` rounds).
+    const auto ideal = [&](std::size_t b) {
+        return shares[b] / seconds[b] / speed_sum;
+    };
     std::span<double> target = scratch;
     for (std::size_t b = 0; b < bands; ++b) {
-        target[b] = shares[b] / seconds[b] / speed_sum;
+        target[b] = ideal(b);
     }
     for (std::size_t round = 0; round < bands; ++round) {
         double raised = 0.0; // the work the bands at the least share take
-        double free = 0.0;   // the others' speeds' part
+        double free = 0.0;   // the other bands' part of the ideal shares
         for (std::size_t b = 0; b < bands; ++b) {
-            const double ideal = shares[b] / seconds[b] / speed_sum;
             if (target[b] <= least) {
                 raised += least;
             } else {
-                free += ideal;
+                free += ideal(b);
             }
         }
         bool below = false;
@@ -50,7 +52,7 @@ void rebalance_bands(std::span<double> shares, std::span<const double> seconds,
                 target[b] = least;
                 continue;
             }
-            target[b] = shares[b] / seconds[b] / speed_sum * (1.0 - raised) / free;
+            target[b] = ideal(b) * (1.0 - raised) / free;
             below = below || target[b] <= least;
         }
         if (!below) {
