@@ -2,10 +2,9 @@
 // frame by frame by the time each band took. The estimate (instructions, points and pixels a
 // segment costs) counts work, not time: the same work can take one band a quarter longer than
 // another (measured on W6 with two threads: 873 us against 700 us for equal work, and in another
-// process the other way round, as the frame's pages and the other virtual processor's load
-// fell). A frame ends with its slowest band, so the shares move toward the ones that would have
-// made the last frame's bands end together: a feedback on the cut, the pixels the same wherever
-// the edges fall.
+// process the other way round, for reasons the estimate cannot see). A frame ends with its slowest
+// band, so the shares move toward the ones that would have made the last frame's bands end
+// together: a feedback on the cut, the pixels the same wherever the edges fall.
 #pragma once
 
 #include <span>
