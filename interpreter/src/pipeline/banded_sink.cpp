@@ -151,6 +151,15 @@ std::size_t recording_bytes(const std::vector<BandCommand>& commands,
     return total;
 }
 
+// Device rows y0 … y1 of the frame (none when y1 < y0) filled with v: memory rows
+// height - 1 - y1 … height - 1 - y0, one fill_block.
+void fill_device_rows(const PixelView& frame, int y0, int y1, std::uint32_t v) {
+    if (y1 < y0) {
+        return;
+    }
+    raster::fill_block(frame.row(frame.height - 1 - y1), frame.stride, y1 - y0 + 1, frame.width, v);
+}
+
 // floor(v) for |v| < 2^40.
 std::int64_t floor_to_int(double v) {
     const auto truncated = static_cast<std::int64_t>(v);
@@ -377,9 +386,7 @@ void BandedSink::probe_done() {
         // direct path would have drawn it, without clipping the lines to each band (W6: 1.3 %
         // of the frame's instructions when the probe's stars were replayed by bands).
         if (!cleared_) {
-            for (int r = frame_.height - 1 - last_row_; r <= frame_.height - 1 - first_row_; ++r) {
-                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
-            }
+            fill_device_rows(frame_, first_row_, last_row_, background_.argb);
             cleared_ = true;
         }
         const Player player{direct_sink_, points_.data(), chars_.data()};
@@ -447,9 +454,7 @@ void BandedSink::flush() {
         // When all the band holds is such fills, the clear comes last, behind them all.
         const bool clear_behind = !cleared_ && behind == 0 && !list.empty();
         if (!cleared_ && !clear_behind) {
-            for (int r = frame_.height - 1 - y1; r <= frame_.height - 1 - y0; ++r) {
-                raster::fill_pixels(frame_.row(r), frame_.width, background_.argb);
-            }
+            fill_device_rows(frame_, y0, y1, background_.argb);
         }
         if (list.empty() && recorded == 0) {
             continue;
